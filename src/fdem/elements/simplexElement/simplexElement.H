@@ -1,0 +1,163 @@
+/*---------------------------------------------------------------------------*\
+  fdemFoam: the FDEM core (plain C++17, no OpenFOAM headers)
+
+Class
+    fdem::simplexElement
+
+Description
+    Element kernel of the linear simplex (Dim = 2: triangle, plane strain;
+    Dim = 3: tetrahedron), finite strain:
+
+        F = Ds Dm^-1     (current / reference edge vectors X_k - X_0)
+        P = F S + J sigma_visc F^-T
+        f_k = -V0 P Dm^-T e_k,  f_0 = -sum_k f_k
+
+    with S, sigma_visc from stVenantKirchhoff. The kernel reads and writes
+    only its own dim+1 nodes.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fdem_simplexElement_H
+#define fdem_simplexElement_H
+
+#include "stVenantKirchhoff.H"
+
+#include <Eigen/Dense>
+
+namespace fdem
+{
+
+template<int Dim>
+struct simplexElement
+{
+    using mat = Eigen::Matrix<double, Dim, Dim>;
+
+    //- In-plane part of the pre-stress as a matrix
+    static inline mat preStress(const stVenantKirchhoff& m)
+    {
+        mat S0;
+        if constexpr (Dim == 2)
+        {
+            S0 << m.S0[0], m.S0[3], m.S0[3], m.S0[1];
+        }
+        else
+        {
+            S0 << m.S0[0], m.S0[3], m.S0[5],
+                  m.S0[3], m.S0[1], m.S0[4],
+                  m.S0[5], m.S0[4], m.S0[2];
+        }
+        return S0;
+    }
+
+    //- Green-Lagrange strain and PK2 stress (in-plane) from F
+    static inline void strainStress
+    (
+        const mat& F,
+        const stVenantKirchhoff& m,
+        mat& E,
+        mat& S
+    )
+    {
+        E = 0.5*(F.transpose()*F - mat::Identity());
+        S = (m.lambda*E.trace())*mat::Identity() + (2*m.G)*E + preStress(m);
+    }
+
+    //- Nodal forces f (added to), elastic energy W and damping power Pd of
+    //  one element. x, v: current positions, velocities of its nodes
+    static inline void forces
+    (
+        const double x[Dim + 1][Dim],
+        const double v[Dim + 1][Dim],
+        const mat& DmInv,
+        const double V0,
+        const stVenantKirchhoff& m,
+        double f[Dim + 1][Dim],
+        double& W,
+        double& Pd
+    )
+    {
+        mat Ds;
+        for (int k = 1; k <= Dim; ++k)
+        {
+            for (int i = 0; i < Dim; ++i) Ds(i, k-1) = x[k][i] - x[0][i];
+        }
+        const mat F = Ds*DmInv;
+        mat E, S;
+        strainStress(F, m, E, S);
+        const double trE = E.trace();
+        W = V0*(0.5*m.lambda*trE*trE + m.G*E.squaredNorm()
+          + (preStress(m).cwiseProduct(E)).sum());
+
+        mat P = F*S;
+        Pd = 0;
+        if (m.mu > 0)
+        {
+            mat Dv;
+            for (int k = 1; k <= Dim; ++k)
+            {
+                for (int i = 0; i < Dim; ++i) Dv(i, k-1) = v[k][i] - v[0][i];
+            }
+            const mat Finv = F.inverse();
+            const double J = F.determinant();
+            const mat L = (Dv*DmInv)*Finv;
+            const mat D = 0.5*(L + L.transpose());
+            P += (J*m.mu)*D*Finv.transpose();
+            Pd = V0*J*m.mu*D.squaredNorm();
+        }
+
+        const mat H = (-V0)*P*DmInv.transpose();
+        for (int i = 0; i < Dim; ++i)
+        {
+            double s = 0;
+            for (int k = 1; k <= Dim; ++k)
+            {
+                f[k][i] += H(i, k-1);
+                s += H(i, k-1);
+            }
+            f[0][i] -= s;
+        }
+    }
+
+    //- Cauchy stress xx yy zz xy yz xz (elastic + pre-stress)
+    static inline void cauchy
+    (
+        const double x[Dim + 1][Dim],
+        const mat& DmInv,
+        const stVenantKirchhoff& m,
+        double sigma[6]
+    )
+    {
+        mat Ds;
+        for (int k = 1; k <= Dim; ++k)
+        {
+            for (int i = 0; i < Dim; ++i) Ds(i, k-1) = x[k][i] - x[0][i];
+        }
+        const mat F = Ds*DmInv;
+        mat E, S;
+        strainStress(F, m, E, S);
+        const double J = F.determinant();
+        const mat s = F*S*F.transpose()/J;
+        if constexpr (Dim == 2)
+        {
+            sigma[0] = s(0, 0);
+            sigma[1] = s(1, 1);
+            sigma[2] = (m.lambda*E.trace() + m.S0[2])/J;
+            sigma[3] = s(0, 1);
+            sigma[4] = 0;
+            sigma[5] = 0;
+        }
+        else
+        {
+            sigma[0] = s(0, 0);
+            sigma[1] = s(1, 1);
+            sigma[2] = s(2, 2);
+            sigma[3] = s(0, 1);
+            sigma[4] = s(1, 2);
+            sigma[5] = s(0, 2);
+        }
+    }
+};
+
+} // End namespace fdem
+
+#endif

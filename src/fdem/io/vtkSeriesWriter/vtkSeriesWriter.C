@@ -1,0 +1,192 @@
+/*---------------------------------------------------------------------------*\
+  fdemFoam: the FDEM core (plain C++17, no OpenFOAM headers)
+
+\*---------------------------------------------------------------------------*/
+
+#include "vtkSeriesWriter.H"
+
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace fdem
+{
+
+namespace
+{
+
+//- Shortest text that reads back to the same double
+std::string number(double v)
+{
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+    return std::string(buf, r.ptr);
+}
+
+std::string xmlEscape(const std::string& s)
+{
+    std::string r;
+    for (const char c : s)
+    {
+        switch (c)
+        {
+            case '&': r += "&amp;"; break;
+            case '<': r += "&lt;"; break;
+            case '>': r += "&gt;"; break;
+            case '"': r += "&quot;"; break;
+            default: r += c;
+        }
+    }
+    return r;
+}
+
+std::string jsonEscape(const std::string& s)
+{
+    std::string r;
+    for (const char c : s)
+    {
+        if (c == '"' || c == '\\') r += '\\';
+        r += c;
+    }
+    return r;
+}
+
+//- Write text to file via file.tmp and a rename: never half a file
+void writeWhole(const std::string& file, const std::string& text)
+{
+    const std::string tmp = file + ".tmp";
+    {
+        std::ofstream os(tmp, std::ios::binary);
+        if (!os)
+        {
+            throw ioError
+            (
+                ioError::where(file) + "cannot open for writing: allowed a "
+                "path in an existing, writable folder"
+            );
+        }
+        os << text;
+        os.close();
+        if (!os)
+        {
+            throw ioError
+            (
+                ioError::where(tmp) + "write failed (disk full?): allowed "
+                "a writable file system with space"
+            );
+        }
+    }
+    if (std::rename(tmp.c_str(), file.c_str()) != 0)
+    {
+        throw ioError
+        (
+            ioError::where(file) + "cannot rename " + tmp
+          + " to it: allowed a writable target"
+        );
+    }
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+vtkSeriesWriter::vtkSeriesWriter
+(
+    const std::string& pvdFile,
+    bool writeSeriesJson
+)
+:
+    pvdFile_(pvdFile)
+{
+    if (writeSeriesJson)
+    {
+        std::string base = pvdFile;
+        if (base.size() > 4 && base.compare(base.size() - 4, 4, ".pvd") == 0)
+        {
+            base.resize(base.size() - 4);
+        }
+        seriesFile_ = base + ".vtu.series";
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void vtkSeriesWriter::add(double t, const std::string& vtuFile)
+{
+    namespace fs = std::filesystem;
+
+    // Relative to the .pvd's folder, so the series can be moved as a whole
+    const fs::path dir = fs::absolute(fs::path(pvdFile_)).parent_path();
+    const fs::path vtu = fs::absolute(fs::path(vtuFile)).lexically_normal();
+    std::string rel = vtu.lexically_relative(dir.lexically_normal())
+        .generic_string();
+    if (rel.empty())
+    {
+        rel = vtu.generic_string();
+    }
+
+    bool found = false;
+    for (auto& e : entries_)
+    {
+        if (e.second == rel)
+        {
+            e.first = t;
+            found = true;
+        }
+    }
+    if (!found)
+    {
+        entries_.emplace_back(t, rel);
+    }
+    update();
+}
+
+
+void vtkSeriesWriter::write
+(
+    const vtkWriter& writer,
+    double t,
+    const std::string& vtuFile
+)
+{
+    writer.write(vtuFile);
+    add(t, vtuFile);
+}
+
+
+void vtkSeriesWriter::update() const
+{
+    std::string pvd =
+        "<?xml version=\"1.0\"?>\n"
+        "<VTKFile type=\"Collection\" version=\"0.1\">\n"
+        "  <Collection>\n";
+    for (const auto& e : entries_)
+    {
+        pvd += "    <DataSet timestep=\"" + number(e.first)
+            + "\" group=\"\" part=\"0\" file=\"" + xmlEscape(e.second)
+            + "\"/>\n";
+    }
+    pvd += "  </Collection>\n</VTKFile>\n";
+    writeWhole(pvdFile_, pvd);
+
+    if (!seriesFile_.empty())
+    {
+        std::string json =
+            "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n";
+        for (std::size_t i = 0; i < entries_.size(); ++i)
+        {
+            json += "    { \"name\" : \"" + jsonEscape(entries_[i].second)
+                + "\", \"time\" : " + number(entries_[i].first) + " }"
+                + (i + 1 < entries_.size() ? ",\n" : "\n");
+        }
+        json += "  ]\n}\n";
+        writeWhole(seriesFile_, json);
+    }
+}
+
+} // End namespace fdem
+
+// ************************************************************************* //

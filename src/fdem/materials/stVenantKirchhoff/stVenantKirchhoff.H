@@ -1,0 +1,95 @@
+/*---------------------------------------------------------------------------*\
+  fdemFoam: the FDEM core (plain C++17, no OpenFOAM headers)
+
+Class
+    fdem::stVenantKirchhoff
+
+Description
+    St Venant-Kirchhoff hyperelasticity with a pre-stress and viscous
+    damping: the constants of one material, as the element kernel uses
+    them.
+
+        S = lambda tr(E) I + 2 G E + S0        (second Piola-Kirchhoff)
+        W = lambda/2 tr(E)^2 + G E:E + S0:E     (per reference volume)
+        sigma_visc = mu sym(L),  L = Fdot F^-1  (Cauchy)
+
+    E = (F^T F - I)/2 is rotation invariant, so rigid rotations give no
+    stress, and at small strain S -> the linear elastic stress (plane strain
+    in 2D: E_zz = 0, S_zz = lambda tr(E) + S0_zz). The in-situ stress S0
+    is a constant PK2 pre-stress: it rotates with the body and keeps the
+    law conservative.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fdem_stVenantKirchhoff_H
+#define fdem_stVenantKirchhoff_H
+
+#include "solidSettings.H"
+#include "error.H"
+
+#include <array>
+#include <cmath>
+#include <string>
+
+namespace fdem
+{
+
+struct stVenantKirchhoff
+{
+    //- Lame constants [Pa]
+    double lambda = 0;
+    double G = 0;
+
+    //- Viscous damping coefficient [Pa s]
+    double mu = 0;
+
+    //- Mass damping [1/s]
+    double alpha = 0;
+
+    //- Density [kg/m^3]
+    double rho = 0;
+
+    //- Pre-stress xx yy zz xy yz xz [Pa]
+    std::array<double, 6> S0{{0, 0, 0, 0, 0, 0}};
+
+    //- P-wave modulus lambda + 2G [Pa]
+    double pWaveModulus() const { return lambda + 2*G; }
+
+    //- From settings; throws fdem::error naming the material and entry
+    static stVenantKirchhoff from
+    (
+        const materialSettings& m,
+        const std::string& name
+    )
+    {
+        auto check = [&](const char* entry, double v, bool ok, const char* allowed)
+        {
+            if (!ok || !std::isfinite(v))
+            {
+                throw error(msg("material '", name, "' entry '", entry,
+                    "' = ", v, ": allowed ", allowed));
+            }
+        };
+        check("E", m.E, m.E > 0, "> 0");
+        check("nu", m.nu, m.nu > -1 && m.nu < 0.5, "-1 < nu < 0.5");
+        check("rho", m.rho, m.rho > 0, "> 0");
+        check("damping", m.damping, m.damping >= 0, ">= 0");
+        check("massDamping", m.massDamping, m.massDamping >= 0, ">= 0");
+        for (double s : m.initialStress)
+        {
+            check("initialStress", s, true, "finite values");
+        }
+        stVenantKirchhoff c;
+        c.lambda = m.E*m.nu/((1 + m.nu)*(1 - 2*m.nu));
+        c.G = m.E/(2*(1 + m.nu));
+        c.mu = m.damping;
+        c.alpha = m.massDamping;
+        c.rho = m.rho;
+        c.S0 = m.initialStress;
+        return c;
+    }
+};
+
+} // End namespace fdem
+
+#endif

@@ -1,0 +1,490 @@
+/*---------------------------------------------------------------------------*\
+  fdemFoam: the FDEM core (plain C++17, no OpenFOAM headers)
+\*---------------------------------------------------------------------------*/
+
+#include "solid.H"
+#include "discretisation.H"
+#include "boundaryConditions.H"
+#include "elasticJoint.H"
+#include "jointKernel.H"
+#include "simplexElement.H"
+#include "centralDifference.H"
+#include "deterministicSum.H"
+#include "error.H"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
+
+fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
+:
+    dim_(mesh.dim),
+    disc_(new discretisation(mesh)),
+    gravity_(settings.gravity),
+    dtCritical_(0),
+    safetyFactor_(settings.safetyFactor),
+    time_(0),
+    nSteps_(0)
+{
+    const discretisation& d = *disc_;
+
+    if (!(safetyFactor_ > 0 && safetyFactor_ <= 1))
+    {
+        throw error(msg("entry 'safetyFactor' = ", safetyFactor_,
+            ": allowed 0 < safetyFactor <= 1"));
+    }
+    for (double g : gravity_)
+    {
+        if (!std::isfinite(g))
+        {
+            throw error(msg("entry 'gravity' component = ", g,
+                ": allowed finite values"));
+        }
+    }
+    if (dim_ == 2) gravity_[2] = 0;
+
+    // Materials per cell group, found by name or tag string
+    std::map<int, int> tagMaterial;
+    elementMaterial_.resize(d.nElements_);
+    for (int e = 0; e < d.nElements_; ++e)
+    {
+        const int tag = d.elementGroup_[e];
+        auto it = tagMaterial.find(tag);
+        if (it == tagMaterial.end())
+        {
+            const std::string name = d.groupName(dim_, tag);
+            auto m = settings.materials.find(name);
+            if (m == settings.materials.end())
+            {
+                m = settings.materials.find(std::to_string(tag));
+            }
+            if (m == settings.materials.end())
+            {
+                std::string have;
+                for (const auto& mm : settings.materials)
+                {
+                    have += (have.empty() ? "" : " ") + mm.first;
+                }
+                throw error(msg("materials: no entry for cell group '", name,
+                    "' (tag ", tag, "); materials given: (", have,
+                    "); cell groups: ", d.groupList(dim_)));
+            }
+            materials_.push_back(stVenantKirchhoff::from(m->second, name));
+            it = tagMaterial.insert({tag, int(materials_.size()) - 1}).first;
+        }
+        elementMaterial_[e] = it->second;
+    }
+
+    if (d.nJoints_ > 0 || settings.joints.kn != 0)
+    {
+        jointLaw_.reset(new elasticJoint(settings.joints));
+    }
+
+    bcs_.reset(new boundaryConditions(d, settings.boundaryConditions));
+
+    const int nv = dim_ + 1;
+    mass_.resize(d.nNodes_);
+    for (int e = 0; e < d.nElements_; ++e)
+    {
+        const double m = materials_[elementMaterial_[e]].rho*d.V0_[e]/nv;
+        for (int k = 0; k < nv; ++k) mass_[e*nv + k] = m;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+        x_[c] = d.X0_[c];
+        v_[c].assign(d.nNodes_, 0.0);
+        f_[c].assign(d.nNodes_, 0.0);
+        fExt_[c].assign(d.nNodes_, 0.0);
+        jointForce_[c].assign(size_t(d.nJoints_)*dim_, 0.0);
+    }
+
+    estimateCriticalStep();
+}
+
+
+fdem::solid::~solid() = default;
+
+
+// * * * * * * * * * * * * * * * Time step  * * * * * * * * * * * * * * * * //
+
+void fdem::solid::estimateCriticalStep()
+{
+    // Dimensionally consistent form of the report's eq. (11),
+    // dt < sqrt(V rho / max(E, kn)): the smallest altitude h_min instead of
+    // V^(1/dim), the P-wave modulus, and element and joint stiffness added
+    // (they act in parallel on a node); reduced for viscous damping by
+    // sqrt(1 + z^2) - z, z = mu/(M dt0) the damping ratio of the highest
+    // mode. See README for the check against the exact critical step.
+    const discretisation& d = *disc_;
+    const double k = jointLaw_ && d.nJoints_ > 0 ? jointLaw_->maxPenalty() : 0;
+    double dt = 1e300;
+    for (int e = 0; e < d.nElements_; ++e)
+    {
+        const stVenantKirchhoff& m = materials_[elementMaterial_[e]];
+        const double M = m.pWaveModulus();
+        const double dt0 = d.minAltitude_[e]*std::sqrt(m.rho/(M + k));
+        const double z = m.mu/(M*dt0);
+        dt = std::min(dt, dt0*(std::sqrt(1 + z*z) - z));
+    }
+    dtCritical_ = dt;
+}
+
+
+double fdem::solid::stableTimeStep() const
+{
+    return safetyFactor_*dtCritical_;
+}
+
+
+void fdem::solid::step(const double dt)
+{
+    const double dtS = stableTimeStep();
+    if (!(dt > 0) || dt > dtS*(1 + 1e-12))
+    {
+        throw error(msg("time step dt = ", dt, " s: allowed 0 < dt <= the "
+            "stable step ", dtS, " s (safetyFactor ", safetyFactor_,
+            " x critical estimate ", dtCritical_, " s)"));
+    }
+    if (dim_ == 2) stepDim<2>(dt); else stepDim<3>(dt);
+}
+
+
+int fdem::solid::advance(const double deltaT)
+{
+    if (!(deltaT >= 0) || !std::isfinite(deltaT))
+    {
+        throw error(msg("advance deltaT = ", deltaT, " s: allowed >= 0"));
+    }
+    if (deltaT == 0) return 0;
+    const double dtS = stableTimeStep();
+    const double t0 = time_;
+    long n = std::max(1L, long(std::ceil(deltaT/dtS*(1 - 1e-12))));
+    while (deltaT/n > dtS) ++n;
+    const double dt = deltaT/n;
+    for (long i = 0; i < n; ++i)
+    {
+        if (dim_ == 2) stepDim<2>(dt); else stepDim<3>(dt);
+    }
+    time_ = t0 + deltaT;
+    return int(n);
+}
+
+
+// * * * * * * * * * * * * * * * Kernels  * * * * * * * * * * * * * * * * * //
+
+template<int Dim>
+std::array<double, 3> fdem::solid::computeForces()
+{
+    using elem = simplexElement<Dim>;
+    constexpr int nv = Dim + 1;
+    const discretisation& d = *disc_;
+
+    // Elements: each writes (not adds) its own nodes, so no clearing pass
+    const auto es = chunkedLoop<2>
+    (
+        d.nElements_,
+        [&](const int e, std::array<double, 2>& acc)
+        {
+            double xe[nv][Dim], ve[nv][Dim], fe[nv][Dim] = {};
+            for (int k = 0; k < nv; ++k)
+            {
+                const int n = e*nv + k;
+                for (int c = 0; c < Dim; ++c)
+                {
+                    xe[k][c] = x_[c][n];
+                    ve[k][c] = v_[c][n];
+                }
+            }
+            typename elem::mat DmInv;
+            for (int r = 0; r < Dim; ++r)
+            {
+                for (int s = 0; s < Dim; ++s)
+                {
+                    DmInv(r, s) = d.DmInv_[r*Dim + s][e];
+                }
+            }
+            double W, Pd;
+            elem::forces
+            (
+                xe, ve, DmInv, d.V0_[e], materials_[elementMaterial_[e]],
+                fe, W, Pd
+            );
+            for (int k = 0; k < nv; ++k)
+            {
+                for (int c = 0; c < Dim; ++c) f_[c][e*nv + k] = fe[k][c];
+            }
+            acc[0] += W;
+            acc[1] += Pd;
+        }
+    );
+
+    // Joints: pair forces, then gather per node
+    double Wj = 0;
+    if (d.nJoints_ > 0)
+    {
+        if (auto* ej = dynamic_cast<elasticJoint*>(jointLaw_.get()))
+        {
+            Wj = jointPairForces<Dim>(d, *ej, x_, jointForce_);
+        }
+        else
+        {
+            Wj = jointPairForces<Dim>(d, *jointLaw_, x_, jointForce_);
+        }
+        jointGather<Dim>(d, jointForce_, f_);
+    }
+
+    return {{es[0], es[1], Wj}};
+}
+
+
+template<int Dim>
+void fdem::solid::stepDim(const double dt)
+{
+    constexpr int nv = Dim + 1;
+    boundaryConditions& bcs = *bcs_;
+
+    // Forces at t_n on x_n (viscous part with the lagged v_{n-1/2})
+    const std::array<double, 3> w = computeForces<Dim>();
+    bcs.addSurfaceLoads(*disc_, time_, x_, f_);
+
+    // Surface-load power, first half (v_{n-1/2}); second half below
+    double Pload = 0;
+    for (const auto& c : bcs.bc_)
+    {
+        for (size_t q = 0; q < c.loadNode.size(); ++q)
+        {
+            for (int k = 0; k < Dim; ++k)
+            {
+                Pload += 0.5*c.loadForce[k][q]*v_[k][c.loadNode[q]];
+            }
+        }
+    }
+
+    // Constraint reactions: R = m (v+ - v-)/dt - f, the force the
+    // constraint exerts; its power with v_n = (v- + v+)/2
+    const double tHalf = time_ + 0.5*dt;
+    for (auto& c : bcs.bc_)
+    {
+        if (c.set.type == bcType::fixed || c.set.type == bcType::velocity)
+        {
+            c.force = {{0, 0, 0}};
+        }
+    }
+    double Preact = 0;
+    for (const int k : bcs.constrained_)
+    {
+        const int n = k/3, c = k%3;
+        const int i = bcs.owner_[k];
+        const double vp = bcs.velocity(i, c, tHalf);
+        const double vm = v_[c][n];
+        const double fT = f_[c][n] + mass_[n]*gravity_[c] + fExt_[c][n];
+        const double R = mass_[n]*(vp - vm)/dt - fT;
+        bcs.bc_[i].force[c] += R;
+        Preact += R*0.5*(vp + vm);
+    }
+
+    // Leapfrog update of all nodes (parallel, per node)
+    const signed char* owner = bcs.owner_.data();
+    const auto ns = chunkedLoop<3>
+    (
+        disc_->nNodes_,
+        [&](const int n, std::array<double, 3>& acc)
+        {
+            const double m = mass_[n];
+            const double alpha = materials_[elementMaterial_[n/nv]].alpha;
+            for (int c = 0; c < Dim; ++c)
+            {
+                const double fe = m*gravity_[c] + fExt_[c][n];
+                const double vm = v_[c][n];
+                double vp;
+                const int i = owner[size_t(n)*3 + c];
+                if (i < 0)
+                {
+                    vp = centralDifference::velocity
+                    (
+                        vm, f_[c][n] + fe, m, alpha, dt
+                    );
+                    const double vn = 0.5*(vm + vp);
+                    acc[2] += alpha*m*vn*vn;
+                    acc[0] += 0.5*m*vn*vn;
+                    acc[1] += fe*vn;
+                }
+                else
+                {
+                    vp = bcs.velocity(i, c, tHalf);
+                    const double vn = 0.5*(vm + vp);
+                    acc[0] += 0.5*m*vn*vn;
+                    acc[1] += fe*vn;
+                }
+                v_[c][n] = vp;
+                x_[c][n] += dt*vp;
+            }
+        }
+    );
+
+    for (const auto& c : bcs.bc_)
+    {
+        for (size_t q = 0; q < c.loadNode.size(); ++q)
+        {
+            for (int k = 0; k < Dim; ++k)
+            {
+                Pload += 0.5*c.loadForce[k][q]*v_[k][c.loadNode[q]];
+            }
+        }
+    }
+
+    energy_.kinetic = ns[0];
+    energy_.elasticElements = w[0];
+    energy_.elasticJoints = w[2];
+    energy_.dissipated += dt*(w[1] + ns[2]);
+    energy_.externalWork += dt*(ns[1] + Pload + Preact);
+
+    time_ += dt;
+    ++nSteps_;
+}
+
+
+// * * * * * * * * * * * * * * * * Access  * * * * * * * * * * * * * * * * //
+
+int fdem::solid::nElements() const { return disc_->nElements_; }
+int fdem::solid::nNodes() const { return disc_->nNodes_; }
+int fdem::solid::nJoints() const { return disc_->nJoints_; }
+int fdem::solid::nBoundaryFacets() const
+{
+    return int(disc_->facetNodes_.size());
+}
+const std::vector<double>& fdem::solid::X0() const { return disc_->X0_[0]; }
+const std::vector<double>& fdem::solid::Y0() const { return disc_->X0_[1]; }
+const std::vector<double>& fdem::solid::Z0() const { return disc_->X0_[2]; }
+const std::vector<double>& fdem::solid::mass() const { return mass_; }
+
+const std::vector<int>& fdem::solid::elementGroup() const
+{
+    return disc_->elementGroup_;
+}
+
+std::string fdem::solid::elementGroupName(int tag) const
+{
+    return disc_->groupName(dim_, tag);
+}
+
+const std::vector<double>& fdem::solid::elementVolume() const
+{
+    return disc_->V0_;
+}
+
+const std::vector<std::array<int, 3>>&
+fdem::solid::boundaryFacetNodes() const
+{
+    return disc_->facetNodes_;
+}
+
+const std::vector<int>& fdem::solid::boundaryFacetGroup() const
+{
+    return disc_->facetGroup_;
+}
+
+std::string fdem::solid::facetGroupName(int tag) const
+{
+    return disc_->groupName(dim_ - 1, tag);
+}
+
+std::array<double, 3> fdem::solid::boundaryFacetAreaVector(int i) const
+{
+    return disc_->facetAreaVector(i, x_);
+}
+
+std::array<int, 6> fdem::solid::jointNodes(int j) const
+{
+    std::array<int, 6> p{{-1, -1, -1, -1, -1, -1}};
+    for (int q = 0; q < 2*dim_; ++q)
+    {
+        p[q] = disc_->jointNodes_[size_t(j)*2*dim_ + q];
+    }
+    return p;
+}
+
+void fdem::solid::clearExternalForces()
+{
+    for (auto& f : fExt_) std::fill(f.begin(), f.end(), 0.0);
+}
+
+
+std::vector<fdem::groupLoad> fdem::solid::loads() const
+{
+    std::vector<groupLoad> out;
+    for (const auto& c : bcs_->bc_)
+    {
+        groupLoad l;
+        l.name = c.name;
+        l.type = c.set.type;
+        for (const int n : c.nodes)
+        {
+            for (int k = 0; k < 3; ++k)
+            {
+                l.meanDisplacement[k] += x_[k][n] - disc_->X0_[k][n];
+            }
+        }
+        if (!c.nodes.empty())
+        {
+            for (auto& u : l.meanDisplacement) u /= double(c.nodes.size());
+        }
+        if (c.set.type != bcType::monitor) l.force = c.force;
+        out.push_back(l);
+    }
+    return out;
+}
+
+
+template<int Dim>
+void fdem::solid::elementStressDim(stressField& s) const
+{
+    constexpr int nv = Dim + 1;
+    const discretisation& d = *disc_;
+    const int nE = d.nElements_;
+    for (auto& c : s.sigma) c.resize(nE);
+    s.sigma1.resize(nE);
+    s.sigma3.resize(nE);
+
+    #pragma omp parallel for schedule(static)
+    for (int e = 0; e < nE; ++e)
+    {
+        double xe[nv][Dim];
+        for (int k = 0; k < nv; ++k)
+        {
+            for (int c = 0; c < Dim; ++c) xe[k][c] = x_[c][e*nv + k];
+        }
+        typename simplexElement<Dim>::mat DmInv;
+        for (int r = 0; r < Dim; ++r)
+        {
+            for (int q = 0; q < Dim; ++q) DmInv(r, q) = d.DmInv_[r*Dim + q][e];
+        }
+        double sig[6];
+        simplexElement<Dim>::cauchy
+        (
+            xe, DmInv, materials_[elementMaterial_[e]], sig
+        );
+        for (int c = 0; c < 6; ++c) s.sigma[c][e] = sig[c];
+
+        Eigen::Matrix3d S;
+        S << sig[0], sig[3], sig[5],
+             sig[3], sig[1], sig[4],
+             sig[5], sig[4], sig[2];
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+        es.computeDirect(S, Eigen::EigenvaluesOnly);
+        s.sigma1[e] = es.eigenvalues()(2);
+        s.sigma3[e] = es.eigenvalues()(0);
+    }
+}
+
+
+void fdem::solid::elementStress(stressField& s) const
+{
+    if (dim_ == 2) elementStressDim<2>(s); else elementStressDim<3>(s);
+}
+
+
+// ************************************************************************* //

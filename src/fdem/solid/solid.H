@@ -1,0 +1,332 @@
+/*---------------------------------------------------------------------------*\
+  fdemFoam: the FDEM core (plain C++17, no OpenFOAM headers)
+
+Class
+    fdem::solid
+
+Description
+    The FDEM solid (Munjiza's combined finite-discrete element method, the
+    elastic part): linear triangles (2D plane strain in x-y, per unit
+    thickness 1 m) or linear tetrahedra (3D), each element owning its own
+    dim+1 nodes, tied to its neighbours by penalty joint elements on every
+    interior facet. Finite-strain St Venant-Kirchhoff elements with viscous
+    damping stress mu*sym(L); explicit central-difference (leapfrog)
+    integration at an automatic stable time step.
+
+    Node numbering ("owned nodes"): node = element*(dim+1) + k, k the
+    vertex of the element, so elements write only their own nodes.
+
+    Sign convention: stress tension positive; principal stresses ordered
+    sigma1 >= sigma2 >= sigma3; differential stress sigma1 - sigma3;
+    pressures positive in compression. SI units. Tensors as 6 components
+    xx yy zz xy yz xz. See src/fdem/README.md.
+
+    Time levels (leapfrog): positions at t_n = time(), velocities at
+    t_n - dt/2 (the last step's mid-step); energies and loads refer to the
+    last completed step's t_n (velocity taken as the mean of the two
+    half-step velocities around it).
+
+Usage
+    \code
+    fdem::solid s(mesh, settings);
+    for (...)
+    {
+        // fluid coupling: add nodal forces [N], persistent until cleared
+        s.clearExternalForces();
+        s.externalForceX()[node] += ...;
+        s.advance(deltaT);               // sub-cycles with stableTimeStep()
+        s.elementStress(stress);
+        const fdem::energies& e = s.energy();
+        for (const fdem::groupLoad& l : s.loads()) { ... }
+    }
+    \endcode
+
+SourceFiles
+    solid.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fdem_solid_H
+#define fdem_solid_H
+
+#include "solidSettings.H"
+#include "conformingMesh.H"
+#include "stVenantKirchhoff.H"
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fdem
+{
+
+class discretisation;
+class jointLaw;
+class boundaryConditions;
+
+//- Energies [J] (per metre thickness in 2D)
+struct energies
+{
+    //- Kinetic energy at t_n
+    double kinetic = 0;
+
+    //- Elastic energy in the elements at t_n (incl. in-situ pre-stress work)
+    double elasticElements = 0;
+
+    //- Elastic energy in the joints at t_n
+    double elasticJoints = 0;
+
+    //- Damping dissipation, time-integrated since the start
+    double dissipated = 0;
+
+    //- Work of tractions, pressures, gravity, external (fluid) forces and
+    //  prescribed motion (reactions), time-integrated since the start
+    double externalWork = 0;
+
+    //- elasticElements + elasticJoints
+    double elastic() const { return elasticElements + elasticJoints; }
+
+    //- kinetic + elastic + dissipated - externalWork: constant (the
+    //  initial value) when energy is conserved
+    double balance() const
+    {
+        return kinetic + elastic() + dissipated - externalWork;
+    }
+};
+
+
+//- Load on one boundary-condition group (for loads.dat)
+struct groupLoad
+{
+    //- Group name
+    std::string name;
+
+    //- Boundary condition type
+    bcType type = bcType::monitor;
+
+    //- Mean displacement of the group's nodes [m]
+    std::array<double, 3> meanDisplacement{{0, 0, 0}};
+
+    //- Total force [N]: the reaction (force the constraint exerts on the
+    //  body) for fixed/velocity groups, the applied force for traction and
+    //  pressure groups, zero for monitor groups
+    std::array<double, 3> force{{0, 0, 0}};
+};
+
+
+//- Element stresses (Cauchy, elastic part incl. in-situ stress)
+struct stressField
+{
+    //- xx yy zz xy yz xz [Pa]; in 2D plane strain zz included, yz = xz = 0
+    std::array<std::vector<double>, 6> sigma;
+
+    //- Most tensile principal stress [Pa]
+    std::vector<double> sigma1;
+
+    //- Most compressive principal stress [Pa]
+    std::vector<double> sigma3;
+};
+
+
+class solid
+{
+public:
+
+    // Constructors
+
+        //- Construct from a conforming mesh and settings; throws
+        //  fdem::error on invalid settings or mesh
+        solid(const conformingMesh& mesh, const solidSettings& settings);
+
+        //- Destructor
+        ~solid();
+
+        solid(const solid&) = delete;
+        solid& operator=(const solid&) = delete;
+
+
+    // Time stepping
+
+        //- Stable time step [s]: safetyFactor times the critical-step
+        //  estimate (see README: minimum altitude, P-wave modulus, joint
+        //  penalties, damping)
+        double stableTimeStep() const;
+
+        //- One explicit step of dt [s]; throws fdem::error if
+        //  dt > stableTimeStep() or dt <= 0
+        void step(double dt);
+
+        //- Sub-cycle with equal steps <= stableTimeStep() to reach exactly
+        //  time() + deltaT; returns the number of sub-steps
+        int advance(double deltaT);
+
+        //- Current time [s]
+        double time() const { return time_; }
+
+        //- Number of steps taken
+        long nSteps() const { return nSteps_; }
+
+
+    // Sizes
+
+        //- 2 or 3
+        int dim() const { return dim_; }
+
+        //- Nodes per element, dim+1
+        int nElementNodes() const { return dim_ + 1; }
+
+        int nElements() const;
+        int nNodes() const;
+        int nJoints() const;
+        int nBoundaryFacets() const;
+
+
+    // Node fields (SoA over owned nodes; z components 0 in 2D)
+
+        //- Reference coordinates [m]
+        const std::vector<double>& X0() const;
+        const std::vector<double>& Y0() const;
+        const std::vector<double>& Z0() const;
+
+        //- Current coordinates [m] (writable: initial conditions, tests)
+        std::vector<double>& x() { return x_[0]; }
+        std::vector<double>& y() { return x_[1]; }
+        std::vector<double>& z() { return x_[2]; }
+        const std::vector<double>& x() const { return x_[0]; }
+        const std::vector<double>& y() const { return x_[1]; }
+        const std::vector<double>& z() const { return x_[2]; }
+
+        //- Velocities [m/s] at the last mid-step (writable: initial
+        //  conditions)
+        std::vector<double>& vx() { return v_[0]; }
+        std::vector<double>& vy() { return v_[1]; }
+        std::vector<double>& vz() { return v_[2]; }
+        const std::vector<double>& vx() const { return v_[0]; }
+        const std::vector<double>& vy() const { return v_[1]; }
+        const std::vector<double>& vz() const { return v_[2]; }
+
+        //- Lumped nodal mass [kg]
+        const std::vector<double>& mass() const;
+
+
+    // External (fluid) forces: added every step, kept until cleared
+
+        //- Nodal external force [N], writable; sized nNodes()
+        std::vector<double>& externalForceX() { return fExt_[0]; }
+        std::vector<double>& externalForceY() { return fExt_[1]; }
+        std::vector<double>& externalForceZ() { return fExt_[2]; }
+
+        //- Set all external forces to zero
+        void clearExternalForces();
+
+
+    // Elements
+
+        //- Owned node of vertex k of element e: e*(dim+1) + k
+        int elementNode(int e, int k) const { return e*(dim_ + 1) + k; }
+
+        //- Cell physical group tag of each element
+        const std::vector<int>& elementGroup() const;
+
+        //- Name of a cell group tag (its tag as a string if unnamed)
+        std::string elementGroupName(int tag) const;
+
+        //- Reference volume [m^3] (area [m^2] in 2D) of each element
+        const std::vector<double>& elementVolume() const;
+
+        //- Cauchy stress (elastic + in-situ, no viscous part) of every
+        //  element at the current positions; resizes the fields
+        void elementStress(stressField& s) const;
+
+
+    // Boundary facets (exposed faces: for fluid pressure)
+
+        //- Owned nodes of each boundary facet (dim of them used)
+        const std::vector<std::array<int, 3>>& boundaryFacetNodes() const;
+
+        //- Facet physical group tag of each boundary facet
+        const std::vector<int>& boundaryFacetGroup() const;
+
+        //- Name of a facet group tag (its tag as a string if unnamed)
+        std::string facetGroupName(int tag) const;
+
+        //- Current outward area vector [m^2] (normal times area; per metre
+        //  thickness in 2D) of boundary facet i
+        std::array<double, 3> boundaryFacetAreaVector(int i) const;
+
+
+    // Joints
+
+        //- Matched owned-node pairs of joint j: pair p is
+        //  (jointNodes(j)[2p], jointNodes(j)[2p+1]), dim pairs
+        std::array<int, 6> jointNodes(int j) const;
+
+
+    // Output
+
+        //- Energies at the last completed step
+        const energies& energy() const { return energy_; }
+
+        //- Loads per boundary-condition group, in settings order
+        std::vector<groupLoad> loads() const;
+
+
+private:
+
+    // Private data
+
+        //- 2 or 3
+        int dim_;
+
+        //- Owned-node discretisation (elements, joints, boundary facets)
+        std::unique_ptr<discretisation> disc_;
+
+        //- Joint traction law (replaceable: cohesive law later)
+        std::unique_ptr<jointLaw> jointLaw_;
+
+        //- Boundary conditions
+        std::unique_ptr<boundaryConditions> bcs_;
+
+        //- Material of each element (index into materials_) and materials
+        std::vector<int> elementMaterial_;
+        std::vector<stVenantKirchhoff> materials_;
+
+        //- Lumped nodal mass rho V0/(dim+1)
+        std::vector<double> mass_;
+
+        //- Current positions, velocities, internal+external forces
+        std::array<std::vector<double>, 3> x_, v_, f_;
+
+        //- External (fluid) forces, persistent
+        std::array<std::vector<double>, 3> fExt_;
+
+        //- Per-joint pair forces (on the first node of each pair)
+        std::array<std::vector<double>, 3> jointForce_;
+
+        //- Gravity
+        std::array<double, 3> gravity_;
+
+        //- Critical step estimate (without the safety factor) and factor
+        double dtCritical_;
+        double safetyFactor_;
+
+        double time_;
+        long nSteps_;
+
+        energies energy_;
+
+
+    // Private member functions
+
+        //- Internal forces into f_ (overwritten); returns element elastic
+        //  energy, viscous damping power, joint elastic energy
+        template<int Dim> std::array<double, 3> computeForces();
+        template<int Dim> void stepDim(double dt);
+        template<int Dim> void elementStressDim(stressField& s) const;
+        void estimateCriticalStep();
+};
+
+} // End namespace fdem
+
+#endif

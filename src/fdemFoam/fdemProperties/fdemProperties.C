@@ -1,0 +1,271 @@
+/*---------------------------------------------------------------------------*\
+  fdemFoam: the OpenFOAM side
+\*---------------------------------------------------------------------------*/
+
+#include "fdemProperties.H"
+#include "gmshReader.H"
+#include "ioError.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(fdemProperties, 0);
+}
+
+
+// * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::fdemProperties::getAbove
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar lower,
+    const bool strict
+)
+{
+    const scalar value = dict.get<scalar>(key);
+    if (strict ? !(value > lower) : !(value >= lower))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry '" << key << "' = " << value << " in "
+            << dict.name() << ": allowed " << (strict ? "> " : ">= ")
+            << lower << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+Foam::scalar Foam::fdemProperties::getAboveOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const scalar lower,
+    const bool strict
+)
+{
+    return dict.found(key) ? getAbove(dict, key, lower, strict) : deflt;
+}
+
+
+fdem::materialSettings Foam::fdemProperties::readMaterial
+(
+    const dictionary& dict
+)
+{
+    fdem::materialSettings m;
+    m.E = getAbove(dict, "E", 0);
+    m.nu = dict.get<scalar>("nu");
+    if (!(m.nu > -1 && m.nu < 0.5))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'nu' = " << m.nu << " in " << dict.name()
+            << ": allowed -1 < nu < 0.5" << exit(FatalIOError);
+    }
+    m.rho = getAbove(dict, "rho", 0);
+    m.damping = getAboveOrDefault(dict, "damping", 0, 0, false);
+    m.massDamping = getAboveOrDefault(dict, "massDamping", 0, 0, false);
+    if (dict.found("initialStress"))
+    {
+        const symmTensor s0 = dict.get<symmTensor>("initialStress");
+        // OpenFOAM orders xx xy xz yy yz zz; the core xx yy zz xy yz xz
+        m.initialStress = {{s0.xx(), s0.yy(), s0.zz(), s0.xy(), s0.yz(), s0.xz()}};
+    }
+    return m;
+}
+
+
+fdem::boundaryConditionSettings
+Foam::fdemProperties::readBoundaryCondition(const dictionary& dict)
+{
+    fdem::boundaryConditionSettings bc;
+    bc.group = dict.dictName();
+
+    const word type = dict.get<word>("type");
+    try
+    {
+        bc.type = fdem::bcTypeFromString(type);
+    }
+    catch (const std::exception& e)
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'type' = " << type << " in " << dict.name()
+            << ": allowed fixed, velocity, traction, pressure, monitor"
+            << exit(FatalIOError);
+    }
+
+    switch (bc.type)
+    {
+        case fdem::bcType::velocity:
+        case fdem::bcType::traction:
+        {
+            const vector v = dict.get<vector>("value");
+            bc.value = {{v.x(), v.y(), v.z()}};
+            break;
+        }
+        case fdem::bcType::pressure:
+        {
+            bc.value = {{dict.get<scalar>("value"), 0, 0}};
+            break;
+        }
+        default:
+            break;
+    }
+
+    if (dict.found("components"))
+    {
+        const wordList comps = dict.get<wordList>("components");
+        bc.components = {{false, false, false}};
+        for (const word& c : comps)
+        {
+            if (c == "x") bc.components[0] = true;
+            else if (c == "y") bc.components[1] = true;
+            else if (c == "z") bc.components[2] = true;
+            else
+            {
+                FatalIOErrorInFunction(dict)
+                    << "entry 'components' has '" << c << "' in "
+                    << dict.name() << ": allowed x, y, z"
+                    << exit(FatalIOError);
+            }
+        }
+    }
+    bc.rampTime = getAboveOrDefault(dict, "rampTime", 0, 0, false);
+    return bc;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::fdemProperties::fdemProperties
+(
+    const Time& runTime,
+    const word& dictName
+)
+:
+    IOdictionary
+    (
+        IOobject
+        (
+            dictName,
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    ),
+    meshFile_(),
+    settings_(),
+    vtkAscii_(false)
+{
+    readSettings();
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::fdemProperties::readSettings()
+{
+    const dictionary& dict = *this;
+
+    meshFile_ = dict.get<fileName>("mesh");
+    meshFile_.expand();
+    if (!meshFile_.isAbsolute())
+    {
+        meshFile_ = time().path()/meshFile_;
+    }
+    if (!isFile(meshFile_))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'mesh' = " << meshFile_ << " in " << dict.name()
+            << ": no such file; allowed a gmsh .msh file (format 2.2 or"
+            << " 4.1), relative to the case directory" << exit(FatalIOError);
+    }
+
+    const dictionary& materials = dict.subDict("materials");
+    if (materials.empty())
+    {
+        FatalIOErrorInFunction(materials)
+            << "'materials' in " << dict.name() << " is empty: give one"
+            << " sub-dictionary per cell physical group" << exit(FatalIOError);
+    }
+    for (const entry& e : materials)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(materials)
+                << "entry '" << e.keyword() << "' in " << materials.name()
+                << " is not a dictionary: allowed one sub-dictionary per cell"
+                << " physical group" << exit(FatalIOError);
+        }
+        settings_.materials[e.keyword()] = readMaterial(e.dict());
+    }
+
+    const dictionary& joints = dict.subDict("joints");
+    settings_.joints.kn = getAbove(joints, "kn", 0);
+    settings_.joints.kt =
+        getAboveOrDefault(joints, "kt", settings_.joints.kn, 0);
+
+    if (dict.found("boundaryConditions"))
+    {
+        const dictionary& bcs = dict.subDict("boundaryConditions");
+        for (const entry& e : bcs)
+        {
+            if (!e.isDict())
+            {
+                FatalIOErrorInFunction(bcs)
+                    << "entry '" << e.keyword() << "' in " << bcs.name()
+                    << " is not a dictionary: allowed one sub-dictionary per"
+                    << " facet physical group" << exit(FatalIOError);
+            }
+            settings_.boundaryConditions.push_back
+            (
+                readBoundaryCondition(e.dict())
+            );
+        }
+    }
+
+    const vector g = dict.getOrDefault<vector>("gravity", Zero);
+    settings_.gravity = {{g.x(), g.y(), g.z()}};
+
+    settings_.safetyFactor = getAboveOrDefault(dict, "safetyFactor", 0.5, 0);
+    if (settings_.safetyFactor > 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'safetyFactor' = " << settings_.safetyFactor << " in "
+            << dict.name() << ": allowed 0 < safetyFactor <= 1"
+            << exit(FatalIOError);
+    }
+
+    const word format = dict.getOrDefault<word>("vtkFormat", "binary");
+    if (format != "binary" && format != "ascii")
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'vtkFormat' = " << format << " in " << dict.name()
+            << ": allowed binary, ascii" << exit(FatalIOError);
+    }
+    vtkAscii_ = (format == "ascii");
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+fdem::conformingMesh Foam::fdemProperties::readMesh() const
+{
+    try
+    {
+        return fdem::gmshReader::read(meshFile_);
+    }
+    catch (const std::exception& e)
+    {
+        FatalIOErrorInFunction(*this)
+            << "entry 'mesh' = " << meshFile_ << " in " << name()
+            << ": " << e.what() << exit(FatalIOError);
+    }
+    return fdem::conformingMesh();
+}
+
+
+// ************************************************************************* //

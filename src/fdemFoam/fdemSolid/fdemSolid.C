@@ -1,0 +1,207 @@
+/*---------------------------------------------------------------------------*\
+  fdemFoam: the OpenFOAM side
+\*---------------------------------------------------------------------------*/
+
+#include "fdemSolid.H"
+#include "Time.H"
+#include "addToRunTimeSelectionTable.H"
+
+#include <exception>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(fdemSolid, 0);
+    addToRunTimeSelectionTable(functionObject, fdemSolid, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::functionObjects::fdemSolid::writeFileHeaders()
+{
+    if (!writeToFile())
+    {
+        return;
+    }
+
+    energyFile_ = createFile("energy");
+    OFstream& e = energyFile_();
+    writeHeader(e, "FDEM solid energies [J] (per metre thickness in 2D)");
+    writeHeader(e, "balance = kinetic + elastic + dissipated - external");
+    writeCommented(e, "Time");
+    for (const char* col : {"kinetic", "elastic", "dissipated", "external", "balance"})
+    {
+        writeTabbed(e, col);
+    }
+    e << endl;
+
+    loadsFile_ = createFile("loads");
+    OFstream& l = loadsFile_();
+    writeHeader(l, "Per boundary condition: mean displacement [m], force [N]");
+    writeHeader(l, "(force: reaction on the body for fixed/velocity groups)");
+    writeCommented(l, "Time");
+    for (const fdem::groupLoad& g : solid_->loads())
+    {
+        for (const char* c : {"_ux", "_uy", "_uz", "_Fx", "_Fy", "_Fz"})
+        {
+            writeTabbed(l, g.name + c);
+        }
+    }
+    l << endl;
+}
+
+
+void Foam::functionObjects::fdemSolid::writeDatFiles()
+{
+    if (!writeToFile())
+    {
+        return;
+    }
+
+    const fdem::energies& en = solid_->energy();
+    OFstream& e = energyFile_();
+    writeCurrentTime(e);
+    e   << tab << en.kinetic << tab << en.elastic() << tab << en.dissipated
+        << tab << en.externalWork << tab << en.balance() << endl;
+
+    OFstream& l = loadsFile_();
+    writeCurrentTime(l);
+    for (const fdem::groupLoad& g : solid_->loads())
+    {
+        for (int i = 0; i < 3; ++i) l << tab << g.meanDisplacement[i];
+        for (int i = 0; i < 3; ++i) l << tab << g.force[i];
+    }
+    l << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::fdemSolid::fdemSolid
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    timeFunctionObject(name, runTime),
+    writeFile(runTime, name, typeName, dict),
+    properties_(),
+    solid_(),
+    vtk_(),
+    log_(true),
+    nSubSteps_(0),
+    clock_(),
+    startTime_(runTime.startTime().value())
+{
+    read(dict);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
+{
+    timeFunctionObject::read(dict);
+    writeFile::read(dict);
+    log_ = dict.getOrDefault<Switch>("log", true);
+
+    // The solid is built once: re-reading controlDict must not reset it
+    if (solid_)
+    {
+        return true;
+    }
+
+    const word propsName = dict.getOrDefault<word>("properties", "fdemProperties");
+    properties_.reset(new fdemProperties(time_, propsName));
+
+    const fdem::conformingMesh mesh = properties_->readMesh();
+    try
+    {
+        solid_.reset(new fdem::solid(mesh, properties_->settings()));
+    }
+    catch (const std::exception& e)
+    {
+        FatalIOErrorInFunction(*properties_)
+            << e.what() << nl << "    in " << properties_->objectPath()
+            << exit(FatalIOError);
+    }
+
+    Info<< type() << ' ' << name() << ": " << solid_->dim() << "D solid from "
+        << properties_->meshFile().name() << ": "
+        << solid_->nElements() << " elements, " << solid_->nNodes()
+        << " element-owned nodes, " << solid_->nJoints() << " joints, "
+        << solid_->nBoundaryFacets() << " boundary facets" << nl
+        << "    stable time step " << solid_->stableTimeStep() << " s"
+        << " (safety factor " << properties_->settings().safetyFactor
+        << "), " << label(time_.deltaTValue()/solid_->stableTimeStep()) + 1
+        << " sub-steps per time step of " << time_.deltaTValue() << " s"
+        << nl << endl;
+
+    vtk_.reset
+    (
+        new solidVtkOutput(time_.path(), name(), properties_->vtkAscii())
+    );
+    vtk_->write(*solid_, time_.value());
+    writeFileHeaders();
+    return true;
+}
+
+
+bool Foam::functionObjects::fdemSolid::execute()
+{
+    const scalar target = time_.value() - startTime_;
+    const scalar deltaT = target - solid_->time();
+    int nSub = 0;
+    if (deltaT > 0)
+    {
+        try
+        {
+            nSub = solid_->advance(deltaT);
+        }
+        catch (const std::exception& e)
+        {
+            FatalErrorInFunction
+                << e.what() << nl << "    at time " << time_.timeName()
+                << exit(FatalError);
+        }
+    }
+    nSubSteps_ += nSub;
+
+    if (log_)
+    {
+        const scalar wall = clock_.elapsedTime();
+        const scalar done = time_.value() - startTime_;
+        const scalar toGo = time_.endTime().value() - time_.value();
+        const fdem::energies& en = solid_->energy();
+        Info<< type() << ' ' << name() << ": t = " << time_.timeName()
+            << " s, step " << time_.timeIndex()
+            << ", " << nSub << " sub-steps (" << nSubSteps_ << " in all)"
+            << ", kinetic " << en.kinetic << " J, elastic " << en.elastic()
+            << " J, wall " << wall << " s, ETA "
+            << (done > 0 ? label(wall*toGo/done + 0.5) : label(0)) << " s"
+            << endl;
+    }
+
+    writeDatFiles();
+    return true;
+}
+
+
+bool Foam::functionObjects::fdemSolid::write()
+{
+    const fileName file = vtk_->write(*solid_, time_.value());
+    if (log_)
+    {
+        Info<< type() << ' ' << name() << ": wrote " << file.name() << endl;
+    }
+    return true;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,190 @@
+/*---------------------------------------------------------------------------*\
+  fdemFoam: the OpenFOAM side
+
+Class
+    Foam::functionObjects::fdemSolid
+
+Group
+    grpFdemFoam
+
+Description
+    The FDEM solid of fdemFoam as a function object: reads the solid from
+    constant/fdemProperties (see Foam::fdemProperties for every entry of
+    that file), and after each time step of the application advances it,
+    sub-cycling with its own stable step, to the application's time.
+    The same object runs the solid-only scenes (fdemSolidFoam, which has
+    no fluid mesh) and, later, the coupled ones (ibPimpleFoam): one code
+    path for the solid.
+
+    Output:
+      - postProcessing/<name>/<startTime>/energy.dat: time, kinetic,
+        elastic (elements + joints), damping dissipated, external work,
+        and the balance kinetic + elastic + dissipated - external [J];
+      - postProcessing/<name>/<startTime>/loads.dat: time, then for each
+        boundary condition its mean displacement (3) [m] and force (3) [N]
+        (the reaction for fixed and velocity groups);
+      - VTK/<name>/<name>_N.vtu, listed in VTK/<name>.pvd, at the write times of this
+        function object (see Foam::solidVtkOutput for the fields).
+    Progress is logged every step: time, solid sub-steps and step size,
+    energies, wall time and the estimated time to the end.
+
+    Sign convention: stress tension positive; sigma1 >= sigma2 >= sigma3;
+    pressures positive in compression (README.md).
+
+Usage
+    Example of function object specification (system/controlDict):
+    \verbatim
+    functions
+    {
+        fdemSolid
+        {
+            type            fdemSolid;
+            libs            (fdemFoam);
+            properties      fdemProperties;
+            writeControl    writeTime;
+            log             yes;
+        }
+    }
+    \endverbatim
+
+    Where the entries comprise:
+    \table
+        Property     | Description                          | Required | Default
+        type         | type name: fdemSolid                 | yes      |
+        libs         | library: fdemFoam                    | yes      |
+        properties   | dictionary in constant/ describing the solid | no | fdemProperties
+        writeControl | when VTK is written (timeStep, writeTime, ...) | no | timeStep
+        writeInterval| interval of writeControl             | no       | 1
+        log          | progress to standard output          | no       | yes
+        writeToFile  | write the .dat files                 | no       | yes
+    \endtable
+
+See also
+    Foam::fdemProperties
+    Foam::solidVtkOutput
+    Foam::functionObjects::timeFunctionObject
+    Foam::functionObjects::writeFile
+
+SourceFiles
+    fdemSolid.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_fdemSolid_H
+#define functionObjects_fdemSolid_H
+
+#include "timeFunctionObject.H"
+#include "writeFile.H"
+#include "OFstream.H"
+#include "clockTime.H"
+
+#include "fdemProperties.H"
+#include "solidVtkOutput.H"
+#include "solid.H"
+
+#include <memory>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class fdemSolid Declaration
+\*---------------------------------------------------------------------------*/
+
+class fdemSolid
+:
+    public timeFunctionObject,
+    public writeFile
+{
+    // Private data
+
+        //- The solid's description
+        std::unique_ptr<fdemProperties> properties_;
+
+        //- The FDEM solid
+        std::unique_ptr<fdem::solid> solid_;
+
+        //- VTK output
+        std::unique_ptr<solidVtkOutput> vtk_;
+
+        //- The .dat files
+        autoPtr<OFstream> energyFile_;
+        autoPtr<OFstream> loadsFile_;
+
+        //- Progress to standard output
+        bool log_;
+
+        //- Solid sub-steps since the start
+        long nSubSteps_;
+
+        //- Wall clock at the start, and the start time, for the ETA
+        clockTime clock_;
+        scalar startTime_;
+
+
+    // Private Member Functions
+
+        //- Write the headers of the .dat files
+        void writeFileHeaders();
+
+        //- Append the current state to the .dat files
+        void writeDatFiles();
+
+        //- No copy construct
+        fdemSolid(const fdemSolid&) = delete;
+
+        //- No copy assignment
+        void operator=(const fdemSolid&) = delete;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("fdemSolid");
+
+
+    // Constructors
+
+        //- Construct from Time and dictionary
+        fdemSolid
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        );
+
+
+    //- Destructor
+    virtual ~fdemSolid() = default;
+
+
+    // Member Functions
+
+        //- The FDEM solid
+        const fdem::solid& solid() const { return *solid_; }
+
+        //- Read the settings and build the solid
+        virtual bool read(const dictionary& dict);
+
+        //- Advance the solid to the current time
+        virtual bool execute();
+
+        //- Write the solid (VTK)
+        virtual bool write();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,83 @@
+/*---------------------------------------------------------------------------*\
+  fdemFoam: the OpenFOAM side
+
+Class
+    Foam::solidVtkOutput
+
+Description
+    Writes the FDEM solid as VTK XML unstructured grids, one .vtu per write
+    time in <case>/VTK/<name>/, listed in <case>/VTK/<name>.pvd and
+    <name>.vtu.series (ParaView opens either). Each file has, on the current
+    (deformed) positions of the element-owned nodes:
+      point data: displacement [m], velocity [m/s];
+      cell data:  stress (Cauchy, tension positive) [Pa], sigma1, sigma3,
+                  differentialStress = sigma1 - sigma3 [Pa], group (cell
+                  physical group tag: material / grain).
+
+SourceFiles
+    solidVtkOutput.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef solidVtkOutput_H
+#define solidVtkOutput_H
+
+#include "fileName.H"
+#include "label.H"
+#include "scalar.H"
+#include "vtkSeriesWriter.H"
+#include "solid.H"
+
+#include <memory>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class solidVtkOutput Declaration
+\*---------------------------------------------------------------------------*/
+
+class solidVtkOutput
+{
+    // Private data
+
+        //- Folder of the .vtu files
+        fileName dir_;
+
+        //- Base name of the files
+        word name_;
+
+        //- ASCII (else appended binary)
+        bool ascii_;
+
+        //- The series (pvd, vtu.series)
+        std::unique_ptr<fdem::vtkSeriesWriter> series_;
+
+        //- Number of files written
+        label nWritten_;
+
+
+public:
+
+    // Constructors
+
+        //- Files go to caseDir/VTK/name/ and caseDir/VTK/name.pvd
+        solidVtkOutput(const fileName& caseDir, const word& name, bool ascii);
+
+
+    // Member Functions
+
+        //- Write the solid at its current state; returns the file written
+        fileName write(const fdem::solid& solid, const scalar time);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

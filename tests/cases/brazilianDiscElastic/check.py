@@ -1,0 +1,69 @@
+"""Elastic Brazilian disc through fdemSolidFoam (2D plane strain, D = 10 mm,
+Gildehaus E = 19.5 GPa, coarse mesh h = 0.5 mm, platens at 0.1 m/s).
+
+Checks:
+- centre stress sigma_xx against Hondros' 2P/(pi D t) (t = 1 m), P from the
+  platen reaction in loads.dat: 5 % (the issue's tolerance);
+- the two platen reactions balance (quasi-static): 5 % of P;
+- energy balance in energy.dat: |balance| <= 1 % of the external work;
+- the VTK series lists every write;
+- E = -1 is refused: non-zero exit, message naming the file, entry, value.
+"""
+import glob
+import math
+import os
+import re
+import subprocess
+import sys
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', '..', 'lib'))
+from foamCase import checks
+
+run = sys.argv[1]
+case = os.path.join(run, 'disc')
+c = checks('brazilianDiscElastic')
+D = 10e-3
+
+out = subprocess.run(['/usr/bin/python3', os.path.join(case, 'summary.py'), case],
+                     capture_output=True, text=True)
+text = out.stdout
+m = re.search(r'centre sigma_xx\s+([-0-9.e+]+) MPa .* = ([-0-9.e+]+) MPa; ratio', text)
+if not m:
+    c.true('centreStress', False, 'summary.py printed no centre stress: ' + text + out.stderr)
+else:
+    c.close('centreStress', float(m.group(1)), float(m.group(2)), 0.05, unit=' MPa')
+
+def last_row(path):
+    names, row = None, None
+    for line in open(path):
+        if line.startswith('#'):
+            p = line[1:].split()
+            if p and p[0] == 'Time':
+                names = p
+        elif line.strip():
+            row = [float(v) for v in line.split()]
+    return dict(zip(names, row))
+
+loads = last_row(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*/loads.dat'))[0])
+P = -loads['top_Fy']
+c.true('reactionBalance', abs(loads['top_Fy'] + loads['bottom_Fy']) <= 0.05 * P,
+       f'top {loads["top_Fy"]:.5g} N/m, bottom {loads["bottom_Fy"]:.5g} N/m '
+       f'(|sum| <= 5 % of {P:.5g})')
+
+energy = last_row(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*/energy.dat'))[0])
+c.true('energyBalance', abs(energy['balance']) <= 0.01 * abs(energy['external']),
+       f'kinetic + elastic + dissipated - external = {energy["balance"]:.3g} J '
+       f'vs external work {energy["external"]:.4g} J (tol 1 %)')
+
+pvd = open(os.path.join(case, 'VTK', 'fdemSolid.pvd')).read()
+nListed = len(re.findall(r'<DataSet', pvd))
+nFiles = len(glob.glob(os.path.join(case, 'VTK', 'fdemSolid', '*.vtu')))
+c.true('vtkSeries', nListed == nFiles == 7,
+       f'{nListed} data sets listed, {nFiles} files (7 expected: t = 0 and 6 writes)')
+
+bad = os.path.join(run, 'badE')
+status = int(open(os.path.join(bad, 'exitStatus')).read())
+log = open(os.path.join(bad, 'log.fdemSolidFoam')).read()
+ok = status != 0 and "entry 'E' = -1" in log and 'fdemProperties' in log and '> 0' in log
+c.true('badInputRefused', ok,
+       f'exit status {status}; message names file, entry, value, allowed range: {ok}')
+c.exit()
