@@ -113,11 +113,15 @@ fdem::solid::~solid() = default;
 void fdem::solid::estimateCriticalStep()
 {
     // Dimensionally consistent form of the report's eq. (11),
-    // dt < sqrt(V rho / max(E, kn)): the smallest altitude h_min instead of
-    // V^(1/dim), the P-wave modulus, and element and joint stiffness added
-    // (they act in parallel on a node); reduced for viscous damping by
+    // dt < sqrt(V rho / max(E, kn)):
+    //     dt0 = h_min/sqrt(dim) sqrt(rho/(M + k)),
+    // h_min the smallest altitude instead of V^(1/dim), M = lambda + 2G
+    // the P-wave modulus, k = max(kn, kt): element and joint stiffness are
+    // added since they act in parallel on a node, and 1/sqrt(dim) because
+    // a node is loaded from dim directions. Reduced for viscous damping by
     // sqrt(1 + z^2) - z, z = mu/(M dt0) the damping ratio of the highest
-    // mode. See README for the check against the exact critical step.
+    // mode. Checked against the exact 2/omega_max (stabilityTest): the
+    // estimate is 0.7-0.85 of it.
     const discretisation& d = *disc_;
     const double k = jointLaw_ && d.nJoints_ > 0 ? jointLaw_->maxPenalty() : 0;
     double dt = 1e300;
@@ -125,7 +129,8 @@ void fdem::solid::estimateCriticalStep()
     {
         const stVenantKirchhoff& m = materials_[elementMaterial_[e]];
         const double M = m.pWaveModulus();
-        const double dt0 = d.minAltitude_[e]*std::sqrt(m.rho/(M + k));
+        const double dt0 =
+            d.minAltitude_[e]*std::sqrt(m.rho/(dim_*(M + k)));
         const double z = m.mu/(M*dt0);
         dt = std::min(dt, dt0*(std::sqrt(1 + z*z) - z));
     }

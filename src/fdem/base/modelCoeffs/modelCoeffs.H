@@ -1,0 +1,118 @@
+/*---------------------------------------------------------------------------*\
+  fdemFoam: the FDEM core (plain C++17, no OpenFOAM headers)
+
+Class
+    fdem::modelCoeffs
+
+Description
+    The coefficients of a run-time selected model: named scalars and words,
+    as the OpenFOAM side reads them from a <model>Coeffs sub-dictionary.
+    Lookups name the model, the entry and what is allowed when they fail,
+    so that the OpenFOAM side can report a FatalIOError with them.
+
+Usage
+    \code
+    fdem::modelCoeffs c("cohesiveCoeffs");
+    c.set("ft", 3.5e6);
+    double ft = c.get("ft", 0, fdem::modelCoeffs::above);  // > 0
+    double a  = c.getOrDefault("a", 0.63);
+    \endcode
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fdem_modelCoeffs_H
+#define fdem_modelCoeffs_H
+
+#include "error.H"
+
+#include <map>
+#include <string>
+
+namespace fdem
+{
+
+class modelCoeffs
+{
+public:
+
+    //- Range checks of get()
+    enum check { any, above, atLeast };
+
+private:
+
+    //- Name used in messages, e.g. "cohesiveCoeffs"
+    std::string name_;
+
+    std::map<std::string, double> scalars_;
+    std::map<std::string, std::string> words_;
+
+    void checkRange(const std::string& key, double v, double lower, check c) const
+    {
+        if ((c == above && !(v > lower)) || (c == atLeast && !(v >= lower)))
+        {
+            throw error
+            (
+                msg("entry '", key, "' = ", v, " in ", name_, ": allowed ",
+                    c == above ? "> " : ">= ", lower)
+            );
+        }
+    }
+
+public:
+
+    explicit modelCoeffs(const std::string& name = "coeffs")
+    :
+        name_(name)
+    {}
+
+    const std::string& name() const { return name_; }
+
+    void set(const std::string& key, double v) { scalars_[key] = v; }
+    void setWord(const std::string& key, const std::string& w) { words_[key] = w; }
+
+    bool found(const std::string& key) const
+    {
+        return scalars_.count(key) || words_.count(key);
+    }
+
+    //- A required scalar, range-checked
+    double get(const std::string& key, double lower = 0, check c = any) const
+    {
+        const auto it = scalars_.find(key);
+        if (it == scalars_.end())
+        {
+            throw error(msg("entry '", key, "' missing in ", name_));
+        }
+        checkRange(key, it->second, lower, c);
+        return it->second;
+    }
+
+    //- An optional scalar, range-checked when given
+    double getOrDefault
+    (
+        const std::string& key,
+        double deflt,
+        double lower = 0,
+        check c = any
+    ) const
+    {
+        const auto it = scalars_.find(key);
+        if (it == scalars_.end()) return deflt;
+        checkRange(key, it->second, lower, c);
+        return it->second;
+    }
+
+    //- An optional word
+    std::string getWordOrDefault(const std::string& key, const std::string& d) const
+    {
+        const auto it = words_.find(key);
+        return it == words_.end() ? d : it->second;
+    }
+
+    const std::map<std::string, double>& scalars() const { return scalars_; }
+    const std::map<std::string, std::string>& words() const { return words_; }
+};
+
+} // End namespace fdem
+
+#endif
