@@ -12,6 +12,8 @@ tmp<fvVectorMatrix> tUEqn
 );
 fvVectorMatrix& UEqn = tUEqn.ref();
 
+#include "immersedBodyUEqn.H"
+
 UEqn.relax();
 
 fvOptions.constrain(UEqn);

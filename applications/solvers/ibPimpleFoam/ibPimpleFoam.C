@@ -27,58 +27,94 @@ License
 Application
     ibPimpleFoam
 
-    fdemFoam: immersed-body solver for water jets on fracturing rock.
-    Built as a copy of OpenFOAM v1912 pimpleFoam, so that PIMPLE, the
-    turbulence models, fvOptions and function objects behave exactly as in
-    pimpleFoam. The immersed-body terms of the report's eqs. (3)-(5) are
-    added as separate fragments when the fdemSolid coupling lands; until
-    then ibPimpleFoam is pimpleFoam under another name, which the case test
-    tests/cases/poiseuille checks against the analytic channel profile.
-
 Group
     grpIncompressibleSolvers
 
 Description
-    Transient solver for incompressible, turbulent flow of Newtonian fluids
-    on a moving mesh.
+    fdemFoam: transient incompressible solver with an immersed body, for
+    water jets on fracturing rock: OpenFOAM v1912 pimpleFoam plus the
+    immersed-body method (IBM) of the report, section 3.1, eqs. (3)-(5),
+    in a volume-penalisation form. PIMPLE, turbulence models, MRF,
+    fvOptions and function objects behave exactly as in pimpleFoam; with
+    no solid (alphaSolid absent or zero) the equations, and the results,
+    are pimpleFoam's (tests/cases/poiseuille checks it to 1e-12).
 
-    \heading Solver details
-    The solver uses the PIMPLE (merged PISO-SIMPLE) algorithm to solve the
-    continuity equation:
+    \heading Formulation
+    The solid is given on the fluid mesh by its volume fraction
+    alphaSolid (0..1) and velocity Usolid (from the FDEM solid through a
+    conservative mapping, Foam::solidToFluidMapping, or fixed:
+    setImmersedBody). Momentum, kinematic (p and the penalty divided by
+    rho_f), eq. (3) with the coupling term of eq. (4):
 
         \f[
-            \div \vec{U} = 0
-        \f]
-
-    and momentum equation:
-
-        \f[
-            \ddt{\vec{U}} + \div \left( \vec{U} \vec{U} \right) - \div \gvec{R}
+            \ddt{\vec{U}} + \div \left( \vec{U} \vec{U} \right)
+          - \div \gvec{R}
           = - \grad p + \vec{S}_U
+          + \sigma \alpha_s \left( \vec{U}_s - \vec{U} \right),
+            \qquad \sigma = \hat{\sigma}/\rho_f = \lambda/\Delta t
         \f]
 
-    Where:
-    \vartable
-        \vec{U} | Velocity
-        p       | Pressure
-        \vec{R} | Stress tensor
-        \vec{S}_U | Momentum source
-    \endvartable
+    with lambda = penaltyFactor (1: the report's sigma_hat = rho_f/dt),
+    implicit in U (fvm::Sp), so that it is stable for any lambda and, in
+    the solid, U -> Usolid within O(1/(sigma |U|)) of the other terms.
 
-    Sub-models include:
-    - turbulence modelling, i.e. laminar, RAS or LES
-    - run-time selectable MRF and finite volume options, e.g. explicit porosity
+    Continuity, eq. (5): div(u_hat) = 0 for the blended velocity
+        u_hat = (1 - alpha_s) U + alpha_s U_s.
+    Implemented as div(phi) = 0 on the penalised U, the PISO/PIMPLE
+    pressure equation unchanged: the penalty sits in UEqn.A() and its
+    source in UEqn.H(), so the pressure equation makes the flux of U
+    divergence-free while U equals U_s in the solid to the penalty's
+    accuracy. Then div(u_hat) = div(alpha_s (U_s - U)), which is of the
+    order of the penalty residual (U_s - U), and the d alpha_s/dt source
+    of a moving solid is carried by U itself (U = U_s in the solid, so
+    fluid moved by the solid is displaced by a divergence-free U). The
+    solver logs max and mean |div(u_hat)| every step to show it.
+
+    Force on the body, by momentum exchange (Foam::immersedBodyForce):
+        F = rho_f sum_c alpha_s [sigma (U - U_s) + ddt(U)] V_c
+    (2D: per metre), logged every step with its pressure part
+        F_p = -rho_f sum_c alpha_s grad(p) V_c.
 
     \heading Required fields
     \plaintable
-        U       | Velocity [m/s]
-        p       | Kinematic pressure, p/rho [m2/s2]
+        U          | Velocity [m/s]
+        p          | Kinematic pressure, p/rho [m2/s2]
+        alphaSolid | Solid volume fraction [-] (optional: zero)
+        Usolid     | Solid velocity [m/s] (optional: zero)
         \<turbulence fields\> | As required by user selection
     \endplaintable
+
+Usage
+    Optional constant/immersedBodyProperties:
+    \verbatim
+        penaltyFactor   1;
+        rhoRef          1;
+        log             true;
+    \endverbatim
+
+    \table
+        Property      | Description                         | Required | Default
+        penaltyFactor | lambda = sigma_hat dt/rho_f, > 0; 1 is the report's; larger for large steps to steady state | no | 1
+        rhoRef        | fluid density rho_f for the force [kg/m3], > 0 | no | 1
+        log           | log force and div(u_hat) each step  | no       | true
+    \endtable
+
+    The coupling updates the fields each step through the registry:
+    \verbatim
+        volScalarField& alphaSolid =
+            mesh.lookupObjectRef<volScalarField>("alphaSolid");
+        volVectorField& Usolid =
+            mesh.lookupObjectRef<volVectorField>("Usolid");
+    \endverbatim
 
 Note
    The motion frequency of this solver can be influenced by the presence
    of "updateControl" and "updateInterval" in the dynamicMeshDict.
+
+See also
+    Foam::immersedBodyForce
+    Foam::solidToFluidMapping
+    pimpleFoam
 
 \*---------------------------------------------------------------------------*/
 
@@ -89,6 +125,8 @@ Note
 #include "pimpleControl.H"
 #include "CorrectPhi.H"
 #include "fvOptions.H"
+#include "zeroGradientFvPatchFields.H"
+#include "immersedBodyForce.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -97,7 +135,8 @@ int main(int argc, char *argv[])
     argList::addNote
     (
         "Transient solver for incompressible, turbulent flow"
-        " of Newtonian fluids on a moving mesh."
+        " of Newtonian fluids on a moving mesh, with an immersed body"
+        " (fdemFoam)."
     );
 
     #include "postProcess.H"
@@ -109,6 +148,7 @@ int main(int argc, char *argv[])
     #include "initContinuityErrs.H"
     #include "createDyMControls.H"
     #include "createFields.H"
+    #include "createImmersedBody.H"
     #include "createUfIfPresent.H"
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
@@ -128,6 +168,8 @@ int main(int argc, char *argv[])
         ++runTime;
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        #include "updateImmersedBody.H"
 
         // --- Pressure-velocity PIMPLE corrector loop
         while (pimple.loop())
@@ -174,6 +216,8 @@ int main(int argc, char *argv[])
                 turbulence->correct();
             }
         }
+
+        #include "immersedBodyReport.H"
 
         runTime.write();
 

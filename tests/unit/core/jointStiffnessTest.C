@@ -13,8 +13,10 @@ Description
     h = h_A + h_B): vertical joints h = 2a add 2/kn of strain per unit
     stress, the diagonals (h = sqrt(2) a, half normal half shear traction,
     kt = kn) add 1/kn: 1/E_eff = 1/E' + 3/kn, independent of the element
-    size a. Asserted: E_eff/E' increases with kn/E, is within 0.5 % of 1
-    at kn/E = 1000, and within 10 % of the estimate for every kn/E.
+    size a. The uniform stress is statically admissible, so (complementary
+    energy) the estimate bounds E_eff from below. Asserted: E_eff/E'
+    increases with kn/E, is within 0.5 % of 1 at kn/E = 1000, and
+    1 <= E_eff/estimate <= 1.15 for every kn/E (1.05 for kn/E >= 10).
 
 \*---------------------------------------------------------------------------*/
 
@@ -44,7 +46,8 @@ TEST(jointStiffness, effectiveModulusVsPenalty)
         const double series = 1/(1 + 3*Ep/(r*E));
         std::printf("  %8g %12.4f %14.4f %10.4f\n", r, Eeff/Ep, series, Eeff/Ep/series);
         EXPECT_GT(Eeff, last);
-        EXPECT_NEAR(Eeff/Ep/series, 1, 0.10);
+        EXPECT_GT(Eeff/Ep/series, 1 - 1e-3);
+        EXPECT_LT(Eeff/Ep/series, r < 10 ? 1.15 : 1.05);
         if (r == 1000.0) { EXPECT_NEAR(Eeff/Ep, 1, 0.005); }
         last = Eeff;
     }

@@ -2,11 +2,18 @@
   fdemFoam: unit tests of the FDEM core
 
 Description
-    Patch test: a uniform deformation x = F X imposed on the boundary nodes
-    (fixed there) is reproduced in the interior: the free nodes, started
-    off the field by a perturbation, relax (mass damping) back onto it to
-    1e-10 relative, and every element carries the analytic St
-    Venant-Kirchhoff stress. Joints present (kn = 10 E).
+    Patch test, 2D and 3D, joints present (kn = 10 E):
+      1. exact: a uniform deformation x = F X (finite, non-symmetric F)
+         imposed on all nodes is an equilibrium of every interior mesh
+         point: the element forces of all owned nodes at a point cancel to
+         1e-10 of the element nodal force, the joints carry nothing (their
+         pairs stay coincident), and every element has the analytic St
+         Venant-Kirchhoff Cauchy stress to 1e-10.
+      2. relaxed: with x = F X fixed on the boundary nodes and the interior
+         started off the field, the interior relaxes (mass damping) to the
+         penalty solution, whose distance from F X is the joint opening
+         sigma h/kn: it is first order in 1/kn (the deviation ratio
+         between kn = 100 E and 1000 E is 10 within 15 %).
 
 \*---------------------------------------------------------------------------*/
 
@@ -16,96 +23,148 @@ Description
 
 #include <Eigen/Dense>
 
+#include <map>
+
 namespace
 {
 
-void patchTest(const fdem::conformingMesh& mesh, const std::vector<std::string>& groups)
-{
-    const double E = 1e9, nu = 0.3, rho = 1000;
-    const int d = mesh.dim;
-    fdem::solidSettings set = fdemTest::settings(E, nu, rho, 10*E, 0, 0);
-    set.materials["solid"].massDamping = 2*3.14*std::sqrt(E/rho)/1.0;
-    for (const auto& g : groups)
-    {
-        set.boundaryConditions.push_back({g, fdem::bcType::fixed});
-    }
-    fdem::solid s(mesh, set);
+const double E = 1e9, nu = 0.3, rho = 1000;
 
+Eigen::Matrix3d deformation(int d)
+{
     Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
     F(0, 0) += 1e-3; F(0, 1) += 4e-4; F(1, 0) -= 2e-4; F(1, 1) -= 5e-4;
     if (d == 3) { F(2, 2) += 3e-4; F(0, 2) += 1e-4; F(2, 1) -= 2e-4; }
+    return F;
+}
 
-    // Boundary nodes (fixed): on the field; others: perturbed
+void setField(fdem::solid& s, const Eigen::Matrix3d& F, double perturb)
+{
     std::vector<char> onBoundary(s.nNodes(), 0);
     for (const auto& f : s.boundaryFacetNodes())
     {
-        for (int q = 0; q < d; ++q) onBoundary[f[q]] = 1;
+        for (int q = 0; q < s.dim(); ++q) onBoundary[f[q]] = 1;
     }
-    auto field = [&](int n)
-    {
-        return Eigen::Vector3d(F*Eigen::Vector3d(s.X0()[n], s.Y0()[n], s.Z0()[n]));
-    };
     for (int n = 0; n < s.nNodes(); ++n)
     {
-        Eigen::Vector3d x = field(n);
-        if (!onBoundary[n]) x += 1e-4*Eigen::Vector3d(std::sin(n), std::cos(3*n), d == 3 ? std::sin(7*n) : 0);
+        Eigen::Vector3d x = F*Eigen::Vector3d(s.X0()[n], s.Y0()[n], s.Z0()[n]);
+        if (!onBoundary[n])
+        {
+            x += perturb*Eigen::Vector3d(std::sin(n), std::cos(3*n), s.dim() == 3 ? std::sin(7*n) : 0);
+        }
         s.x()[n] = x(0); s.y()[n] = x(1); s.z()[n] = x(2);
     }
-    auto error = [&]()
-    {
-        double e = 0, u = 0;
-        for (int n = 0; n < s.nNodes(); ++n)
-        {
-            const Eigen::Vector3d X(s.X0()[n], s.Y0()[n], s.Z0()[n]);
-            const Eigen::Vector3d x(s.x()[n], s.y()[n], s.z()[n]);
-            e = std::max(e, (x - field(n)).norm());
-            u = std::max(u, (field(n) - X).norm());
-        }
-        return e/u;
-    };
-    const double e0 = error();
-    long steps = 0;
-    while (error() > 1e-11 && steps < 40000)
-    {
-        s.step(s.stableTimeStep());
-        ++steps;
-    }
-    const double e = error();
-    std::printf("  patch %dD: %d elements %d joints, error %.2e -> %.2e after %ld steps\n",
-        d, s.nElements(), s.nJoints(), e0, e, steps);
-    EXPECT_GT(e0, 1e-3);
-    EXPECT_LT(e, 1e-10);
+}
 
-    // Analytic Cauchy stress of F (plane strain: F_zz = 1)
+void exactPatch(const fdem::conformingMesh& mesh)
+{
+    const int d = mesh.dim;
+    fdem::solid s(mesh, fdemTest::settings(E, nu, rho, 10*E));
+    const Eigen::Matrix3d F = deformation(d);
+    setField(s, F, 0);
+
+    // One step from rest: m v/dt = f_n
+    const double dt = s.stableTimeStep();
+    s.step(dt);
+    std::map<std::array<double, 3>, Eigen::Vector3d> pointForce;
+    double fScale = 0;
+    for (int n = 0; n < s.nNodes(); ++n)
+    {
+        const Eigen::Vector3d f = s.mass()[n]/dt*Eigen::Vector3d(s.vx()[n], s.vy()[n], s.vz()[n]);
+        fScale = std::max(fScale, f.norm());
+        auto it = pointForce.insert
+        (
+            {{{s.X0()[n], s.Y0()[n], s.Z0()[n]}}, Eigen::Vector3d::Zero()}
+        ).first;
+        it->second += f;
+    }
+    double residual = 0;
+    int nInterior = 0;
+    for (const auto& pf : pointForce)
+    {
+        bool interior = true;
+        for (int c = 0; c < d; ++c)
+        {
+            interior = interior && pf.first[c] > 1e-9 && pf.first[c] < 1 - 1e-9;
+        }
+        if (interior)
+        {
+            residual = std::max(residual, pf.second.norm());
+            ++nInterior;
+        }
+    }
+
     const Eigen::Matrix3d Eg = 0.5*(F.transpose()*F - Eigen::Matrix3d::Identity());
     const double lambda = E*nu/((1 + nu)*(1 - 2*nu)), G = E/(2*(1 + nu));
     const Eigen::Matrix3d S = lambda*Eg.trace()*Eigen::Matrix3d::Identity() + 2*G*Eg;
     const Eigen::Matrix3d sig = F*S*F.transpose()/F.determinant();
     const double ref[6] = {sig(0,0), sig(1,1), sig(2,2), sig(0,1), sig(1,2), sig(0,2)};
-    const double scale = sig.norm();
     fdem::stressField sf;
+    // Stress on the imposed field (before the step moved it)
+    setField(s, F, 0);
     s.elementStress(sf);
     double maxErr = 0;
     for (int el = 0; el < s.nElements(); ++el)
     {
         for (int c = 0; c < 6; ++c)
         {
-            maxErr = std::max(maxErr, std::abs(sf.sigma[c][el] - ref[c])/scale);
+            maxErr = std::max(maxErr, std::abs(sf.sigma[c][el] - ref[c])/sig.norm());
         }
     }
-    std::printf("  patch %dD: max stress error / |sigma| = %.2e\n", d, maxErr);
-    EXPECT_LT(maxErr, 1e-6);   // displacement error 1e-10 x (h/L)^-1 x E
+    std::printf("  patch %dD exact: %d elements, %d joints, %d interior points: "
+        "residual/f = %.2e, joint energy %.1e J, stress error %.2e\n",
+        d, s.nElements(), s.nJoints(), nInterior, residual/fScale,
+        s.energy().elasticJoints, maxErr);
+    EXPECT_GT(nInterior, 0);
+    EXPECT_LT(residual, 1e-10*fScale);
+    EXPECT_LT(maxErr, 1e-10);
+    EXPECT_EQ(s.energy().elasticJoints, 0.0);
+}
+
+double relaxedDeviation(const fdem::conformingMesh& mesh, const std::vector<std::string>& groups, double knOverE)
+{
+    const int d = mesh.dim;
+    fdem::solidSettings set = fdemTest::settings(E, nu, rho, knOverE*E, 0, 2000);
+    for (const auto& g : groups) set.boundaryConditions.push_back({g, fdem::bcType::fixed});
+    fdem::solid s(mesh, set);
+    const Eigen::Matrix3d F = deformation(d);
+    setField(s, F, 1e-4);
+    auto deviation = [&]()
+    {
+        double e = 0, u = 0;
+        for (int n = 0; n < s.nNodes(); ++n)
+        {
+            const Eigen::Vector3d X(s.X0()[n], s.Y0()[n], s.Z0()[n]);
+            const Eigen::Vector3d x(s.x()[n], s.y()[n], s.z()[n]);
+            e = std::max(e, (x - F*X).norm());
+            u = std::max(u, (F*X - X).norm());
+        }
+        return e/u;
+    };
+    const long steps = fdemTest::relax(s, deviation, 1e-8, 100000, 500);
+    std::printf("  patch %dD relaxed, kn/E = %g: |x - F X|/|u| = %.3e (%ld steps)\n",
+        d, knOverE, deviation(), steps);
+    return deviation();
 }
 
 } // End anonymous namespace
 
 
-TEST(patch, uniformStrain2D)
+TEST(patch, uniformStrainExact2D)
 {
-    patchTest(fdem::rectangleMesh(1, 1, 4, 4), {"left", "right", "bottom", "top"});
+    exactPatch(fdem::rectangleMesh(1, 1, 4, 4));
 }
 
-TEST(patch, uniformStrain3D)
+TEST(patch, uniformStrainExact3D)
 {
-    patchTest(fdem::boxMesh(1, 1, 1, 3, 3, 3), {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"});
+    exactPatch(fdem::boxMesh(1, 1, 1, 3, 3, 3));
+}
+
+TEST(patch, relaxedPenaltyConvergence2D)
+{
+    const auto m = fdem::rectangleMesh(1, 1, 4, 4);
+    const std::vector<std::string> g{"left", "right", "bottom", "top"};
+    const double r = relaxedDeviation(m, g, 100)/relaxedDeviation(m, g, 1000);
+    std::printf("  deviation ratio kn/E 100 : 1000 = %.2f (first order: 10)\n", r);
+    EXPECT_NEAR(r, 10, 1.5);
 }

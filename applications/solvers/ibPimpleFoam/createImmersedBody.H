@@ -1,0 +1,98 @@
+// The immersed body (report section 3.1, eqs. 3-5): the solid volume
+// fraction and velocity on the fluid mesh, registered under these names so
+// that the coupling (the fdemSolid function object, or setImmersedBody for
+// a fixed body) can update them through the registry:
+//     mesh.lookupObjectRef<volScalarField>("alphaSolid")
+// Absent files mean no solid: then ibPimpleFoam is pimpleFoam.
+
+Info<< "Reading field alphaSolid if present\n" << endl;
+volScalarField alphaSolid
+(
+    IOobject
+    (
+        "alphaSolid",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::AUTO_WRITE
+    ),
+    mesh,
+    dimensionedScalar(dimless, Zero),
+    zeroGradientFvPatchScalarField::typeName
+);
+
+Info<< "Reading field Usolid if present\n" << endl;
+volVectorField Usolid
+(
+    IOobject
+    (
+        "Usolid",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::AUTO_WRITE
+    ),
+    mesh,
+    dimensionedVector(dimVelocity, Zero),
+    zeroGradientFvPatchVectorField::typeName
+);
+
+// Write them only once there is a solid
+if (!alphaSolid.headerOk())
+{
+    alphaSolid.writeOpt() = IOobject::NO_WRITE;
+    Usolid.writeOpt() = IOobject::NO_WRITE;
+}
+
+Info<< "Reading immersedBodyProperties if present\n" << endl;
+IOdictionary immersedBodyProperties
+(
+    IOobject
+    (
+        "immersedBodyProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::NO_WRITE
+    )
+);
+
+// sigma_hat deltaT: 1 is the report's sigma_hat = rho_f/deltaT
+const scalar penaltyFactor
+(
+    immersedBodyProperties.getOrDefault<scalar>("penaltyFactor", 1)
+);
+if (!(penaltyFactor > 0))
+{
+    FatalIOErrorInFunction(immersedBodyProperties)
+        << "penaltyFactor " << penaltyFactor << " in "
+        << immersedBodyProperties.objectPath()
+        << "; allowed: a number > 0 (sigma_hat deltaT, 1 by default)"
+        << exit(FatalIOError);
+}
+
+// Fluid density, only to report forces in N (p and the penalty are
+// kinematic)
+const scalar rhoRef
+(
+    immersedBodyProperties.getOrDefault<scalar>("rhoRef", 1)
+);
+if (!(rhoRef > 0))
+{
+    FatalIOErrorInFunction(immersedBodyProperties)
+        << "rhoRef " << rhoRef << " in "
+        << immersedBodyProperties.objectPath()
+        << "; allowed: the fluid density, a number > 0 [kg/m3]"
+        << exit(FatalIOError);
+}
+
+// Report the force on the body and the continuity of u_hat every step
+const bool immersedBodyLog
+(
+    immersedBodyProperties.getOrDefault<bool>("log", true)
+);
+
+const immersedBodyForce ibForce(alphaSolid, Usolid, rhoRef, penaltyFactor);
+
+// Whether there is any solid this time step (updateImmersedBody.H)
+bool immersedBodyActive = false;

@@ -1,0 +1,110 @@
+/*---------------------------------------------------------------------------*\
+  fdemFoam: the OpenFOAM side
+\*---------------------------------------------------------------------------*/
+
+#include "immersedBodyForce.H"
+#include "fvMesh.H"
+#include "fvcDdt.H"
+#include "fvcGrad.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+Foam::immersedBodyForce::immersedBodyForce
+(
+    const volScalarField& alphaSolid,
+    const volVectorField& Usolid,
+    const scalar rhoRef,
+    const scalar penaltyFactor
+)
+:
+    alphaSolid_(alphaSolid),
+    Usolid_(Usolid),
+    rhoRef_(rhoRef),
+    penaltyFactor_(penaltyFactor),
+    depth_(1)
+{
+    const fvMesh& mesh = alphaSolid_.mesh();
+    if (mesh.nSolutionD() == 2)
+    {
+        const boundBox& bb = mesh.bounds();
+        const direction d = 
+            mesh.geometricD()[vector::Z] == -1 ? vector::Z
+          : mesh.geometricD()[vector::Y] == -1 ? vector::Y : vector::X;
+        depth_ = bb.max()[d] - bb.min()[d];
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+Foam::dimensionedScalar Foam::immersedBodyForce::sigma() const
+{
+    return penaltyFactor_/alphaSolid_.mesh().time().deltaT();
+}
+
+
+Foam::tmp<Foam::volVectorField> Foam::immersedBodyForce::forceDensity
+(
+    const volVectorField& U,
+    const bool inertia
+) const
+{
+    const dimensionedScalar rho("rho", dimDensity, rhoRef_);
+
+    tmp<volVectorField> tf
+    (
+        new volVectorField
+        (
+            IOobject
+            (
+                "immersedBodyForceDensity",
+                U.time().timeName(),
+                U.mesh(),
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            rho*alphaSolid_*sigma()*(U - Usolid_)
+        )
+    );
+
+    // The fluid inside the body is accelerated with it: its momentum
+    // change is not a force on the body. ddt(U) needs the old time.
+    if (inertia && U.nOldTimes())
+    {
+        tf.ref() += rho*alphaSolid_*fvc::ddt(U);
+    }
+
+    return tf;
+}
+
+
+Foam::vector Foam::immersedBodyForce::force
+(
+    const volVectorField& U,
+    const bool inertia
+) const
+{
+    return
+        gSum(forceDensity(U, inertia)().primitiveField()*U.mesh().V())
+       /depth_;
+}
+
+
+Foam::vector Foam::immersedBodyForce::pressureForce
+(
+    const volScalarField& p
+) const
+{
+    return
+       -rhoRef_
+       *gSum
+        (
+            alphaSolid_.primitiveField()
+           *fvc::grad(p)().primitiveField()
+           *p.mesh().V()
+        )/depth_;
+}
+
+
+// ************************************************************************* //

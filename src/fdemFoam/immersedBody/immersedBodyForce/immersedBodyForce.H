@@ -1,0 +1,138 @@
+/*---------------------------------------------------------------------------*\
+  fdemFoam: the OpenFOAM side
+
+Class
+    Foam::immersedBodyForce
+
+Group
+    grpFdemFoam
+
+Description
+    The fluid force on the immersed body of ibPimpleFoam, by momentum
+    exchange: the solid enters the fluid momentum equation (report eqs.
+    3-4) as the penalty force density, on the fluid,
+
+        f_pen = rho_f alphaSolid sigma_hat (Usolid - U),
+        sigma_hat = penaltyFactor/deltaT      (kinematic: rho_f/deltaT)
+
+    so by Newton's third law the fluid pushes the solid with -f_pen. The
+    pressure and viscous stresses on the body surface reach the body
+    through this term: inside the body the penalised momentum equation
+    balances them, so that -f_pen integrated over the body equals
+    the surface integral of the fluid stress (minus the rate of change of
+    momentum of the fluid that fills the body, Uhlmann 2005, added here).
+    Force density on the solid [N/m3]:
+
+        f_s = rho_f alphaSolid [ sigma_hat (U - Usolid) + ddt(U) ]
+
+    and force on the body [N] (2D: per metre, divided by the mesh depth):
+
+        F = sum_c f_s,c V_c
+
+    The pressure part alone, for diagnostics, is
+        F_p = - sum_c rho_f alphaSolid_c grad(p)_c V_c
+    (p kinematic), the surface pressure force in the sharp limit; the
+    viscous part is F - F_p in that limit.
+
+    The drag and lift of tests/cases/schaeferTurek are F's components.
+
+Usage
+    \verbatim
+        immersedBodyForce ibForce(alphaSolid, Usolid, rhoRef, penaltyFactor);
+        const vector F = ibForce.force(U);          // [N] (2D: N/m)
+        tmp<volVectorField> tf = ibForce.forceDensity(U);
+    \endverbatim
+
+    Constructor arguments:
+    \table
+        Argument      | Description                             | Unit
+        alphaSolid    | solid volume fraction on the fluid mesh | -
+        Usolid        | solid velocity on the fluid mesh        | m/s
+        rhoRef        | fluid density rho_f                     | kg/m3
+        penaltyFactor | sigma_hat deltaT (1: the report's)      | -
+    \endtable
+
+SourceFiles
+    immersedBodyForce.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef immersedBodyForce_H
+#define immersedBodyForce_H
+
+#include "volFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class immersedBodyForce Declaration
+\*---------------------------------------------------------------------------*/
+
+class immersedBodyForce
+{
+    // Private data
+
+        //- Solid volume fraction
+        const volScalarField& alphaSolid_;
+
+        //- Solid velocity
+        const volVectorField& Usolid_;
+
+        //- Fluid density [kg/m3]
+        const scalar rhoRef_;
+
+        //- sigma_hat deltaT
+        const scalar penaltyFactor_;
+
+        //- Depth of a 2D mesh (z-span), 1 in 3D [m]
+        scalar depth_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the solid fields, the density and the factor
+        immersedBodyForce
+        (
+            const volScalarField& alphaSolid,
+            const volVectorField& Usolid,
+            const scalar rhoRef,
+            const scalar penaltyFactor = 1
+        );
+
+
+    // Member Functions
+
+        //- The penalty coefficient sigma_hat/rho_f = penaltyFactor/deltaT
+        dimensionedScalar sigma() const;
+
+        //- Force density on the solid [N/m3]; with inertia false without
+        //  the internal-fluid term rho_f alphaSolid ddt(U)
+        tmp<volVectorField> forceDensity
+        (
+            const volVectorField& U,
+            const bool inertia = true
+        ) const;
+
+        //- Force on the solid [N]; 2D: per metre of depth [N/m]
+        vector force(const volVectorField& U, const bool inertia = true)
+            const;
+
+        //- Pressure part -rho_f sum(alphaSolid grad(p) V) (p kinematic)
+        vector pressureForce(const volScalarField& p) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
