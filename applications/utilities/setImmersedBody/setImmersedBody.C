@@ -22,7 +22,8 @@ Description
     Solids, made in code so that no mesh file is needed:
     - circle: rings of 6k points (k = 1..nRings) on radii k R/nRings,
       6 nRings^2 triangles, an inscribed 6 nRings-gon;
-    - box: the cube lattice of nDivisions^3 cubes, 6 tetrahedra each;
+    - box: the cube lattice of nDivisions^3 cubes, 6 tetrahedra each (on
+      a 2D mesh a rectangle: nDivisions^2 squares, 2 triangles each);
     - sphere: that lattice on [-1, 1]^3, mapped radially onto the ball
       (x -> R x |x|_inf/|x|_2), a polyhedral ball.
 
@@ -68,7 +69,7 @@ Usage
     \endtable
 
     The fluid mesh is 2D (one cell thick in z, empty front and back) for
-    circle and 2D gmsh meshes, 3D for sphere, box and 3D gmsh meshes.
+    circle, 2D box and 2D gmsh meshes, 3D for sphere, box and 3D gmsh.
 
 \*---------------------------------------------------------------------------*/
 
@@ -152,6 +153,29 @@ std::vector<double> lattice(const label n, const Map& f)
 }
 
 
+//- Flat triangles of the square lattice on [0,1]^2, points mapped by f
+template<class Map>
+std::vector<double> lattice2D(const label n, const Map& f)
+{
+    std::vector<double> tri;
+    for (label a = 0; a < n; ++a)
+    for (label b = 0; b < n; ++b)
+    for (label k = 0; k < 2; ++k)
+    {
+        // Two triangles a square: corner, one step in x then y, or y then x
+        vector x(a, b, 0);
+        for (label v = 0; v < 3; ++v)
+        {
+            if (v > 0) x[(v - 1 + k) % 2] += 1;
+            const point p(f(x/n));
+            tri.push_back(p.x());
+            tri.push_back(p.y());
+        }
+    }
+    return tri;
+}
+
+
 int main(int argc, char *argv[])
 {
     argList::addNote
@@ -203,7 +227,7 @@ int main(int argc, char *argv[])
     {
         const label n(solidDict.getOrDefault<label>("nDivisions", 16));
         positive("nDivisions", n, "an integer >= 1");
-        dim = 3;
+        dim = (shape == "box" && mesh.nSolutionD() == 2 ? 2 : 3);
         if (shape == "sphere")
         {
             const point c(solidDict.get<point>("centre"));
@@ -222,12 +246,24 @@ int main(int argc, char *argv[])
             const point lo(solidDict.get<point>("min"));
             const point hi(solidDict.get<point>("max"));
             const vector span(hi - lo);
-            positive("max - min", cmptMin(span), "max > min in x, y and z");
-            x = lattice(n, [&](const vector& s)
+            auto f = [&](const vector& s)
             {
                 return point(lo + cmptMultiply(s, span));
-            });
-            exactVolume = span.x()*span.y()*span.z();
+            };
+            if (dim == 2)
+            {
+                positive("max - min", min(span.x(), span.y()),
+                    "max > min in x and y");
+                x = lattice2D(n, f);
+                exactVolume = span.x()*span.y();
+            }
+            else
+            {
+                positive("max - min", cmptMin(span),
+                    "max > min in x, y and z");
+                x = lattice(n, f);
+                exactVolume = span.x()*span.y()*span.z();
+            }
         }
     }
     else if (shape == "gmsh")

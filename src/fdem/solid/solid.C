@@ -6,11 +6,13 @@
 #include "discretisation.H"
 #include "boundaryConditions.H"
 #include "elasticJoint.H"
+#include "cohesiveJoint.H"
 #include "jointKernel.H"
 #include "simplexElement.H"
 #include "centralDifference.H"
 #include "deterministicSum.H"
 #include "error.H"
+#include "contact.H"
 
 #include <Eigen/Dense>
 
@@ -78,10 +80,78 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
         elementMaterial_[e] = it->second;
     }
 
-    if (d.nJoints_ > 0 || settings.joints.kn != 0)
+    // Joint laws per class (grain-based model): 0 intra-grain, 1 inter-grain
     {
-        jointLaw_.reset(new elasticJoint(settings.joints));
+        const char* names[2] = {"intraGrain", "interGrain"};
+        for (const auto& c : settings.jointClasses)
+        {
+            if (c.first != names[0] && c.first != names[1])
+            {
+                throw error(msg("jointClasses entry '", c.first,
+                    "': allowed (intraGrain interGrain)"));
+            }
+        }
+        if
+        (
+            d.nJoints_ > 0 || settings.joints.kn != 0
+         || !settings.jointClasses.empty()
+        )
+        {
+            for (int k = 0; k < 2; ++k)
+            {
+                const auto it = settings.jointClasses.find(names[k]);
+                const bool own = it != settings.jointClasses.end();
+                const jointSettings& js = own ? it->second : settings.joints;
+                modelCoeffs c = js.coeffs;
+                if (!c.found("kn")) c.set("kn", js.kn);
+                if (!c.found("kt")) c.set("kt", js.kt);
+                try
+                {
+                    jointLaws_.push_back(jointLaw::New(js.model, c));
+                }
+                catch (const error& err)
+                {
+                    if (!own) throw;
+                    throw error(msg("jointClasses '", names[k], "': ",
+                        std::string(err.what()).substr(6)));
+                }
+                classKc_[k] = js.kc;
+            }
+        }
+
+        // Class of each joint, and the largest joint size per class
+        const int nv = dim_ + 1;
+        jointClass_.assign(d.nJoints_, 0);
+        double hMax[2] = {0, 0};
+        for (int j = 0; j < d.nJoints_; ++j)
+        {
+            const int eA = d.jointNodes_[size_t(j)*2*dim_]/nv;
+            const int eB = d.jointNodes_[size_t(j)*2*dim_ + 1]/nv;
+            const int k = d.elementGroup_[eA] != d.elementGroup_[eB];
+            jointClass_[j] = k;
+            hMax[k] = std::max(hMax[k], d.jointSize_[j]);
+        }
+        bool history = false;
+        for (int k = 0; k < int(jointLaws_.size()); ++k)
+        {
+            if (hMax[k] > 0) jointLaws_[k]->checkJointSize(hMax[k]);
+            history = history || jointLaws_[k]->canBreak();
+        }
+        if (history && d.nJoints_ > 0)
+        {
+            jointPairState_.resize(size_t(d.nJoints_)*dim_);
+        }
+        jointBreaking_.assign(d.nJoints_, -1);
+        jointMode_.assign(d.nJoints_, -1);
+        jointBreakTime_.assign(d.nJoints_, -1.0);
     }
+
+    // Pore pressure
+    for (const stVenantKirchhoff& m : materials_)
+    {
+        poroActive_ = poroActive_ || m.poro.active();
+    }
+    if (poroActive_) elementAlphaP_.assign(d.nElements_, 0.0);
 
     bcs_.reset(new boundaryConditions(d, settings.boundaryConditions));
 
@@ -99,6 +169,16 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
         f_[c].assign(d.nNodes_, 0.0);
         fExt_[c].assign(d.nNodes_, 0.0);
         jointForce_[c].assign(size_t(d.nJoints_)*dim_, 0.0);
+    }
+
+    // Joints all intact; contact only if a model is selected
+    jointBroken_.assign(d.nJoints_, 0);
+    if (settings.contactModel != "none")
+    {
+        contact_.reset
+        (
+            new contact(d, settings.contactModel, settings.contactCoeffs)
+        );
     }
 
     estimateCriticalStep();
@@ -123,7 +203,12 @@ void fdem::solid::estimateCriticalStep()
     // mode. Checked against the exact 2/omega_max (stabilityTest): the
     // estimate is 0.7-0.85 of it.
     const discretisation& d = *disc_;
-    const double k = jointLaw_ && d.nJoints_ > 0 ? jointLaw_->maxPenalty() : 0;
+    double kj = 0;
+    if (d.nJoints_ > 0)
+    {
+        for (const auto& l : jointLaws_) kj = std::max(kj, l->maxPenalty());
+    }
+    const double k = kj + (contact_ ? contact_->maxPenalty() : 0);
     double dt = 1e300;
     for (int e = 0; e < d.nElements_; ++e)
     {
@@ -211,12 +296,10 @@ std::array<double, 3> fdem::solid::computeForces()
                     DmInv(r, s) = d.DmInv_[r*Dim + s][e];
                 }
             }
-            double W, Pd;
-            elem::forces
-            (
-                xe, ve, DmInv, d.V0_[e], materials_[elementMaterial_[e]],
-                fe, W, Pd
-            );
+            double W, Pd, p;
+            const stVenantKirchhoff& mat = materials_[elementMaterial_[e]];
+            elem::forces(xe, ve, DmInv, d.V0_[e], mat, fe, W, Pd, p);
+            if (poroActive_) elementAlphaP_[e] = mat.poro.alpha*p;
             for (int k = 0; k < nv; ++k)
             {
                 for (int c = 0; c < Dim; ++c) f_[c][e*nv + k] = fe[k][c];
@@ -228,16 +311,43 @@ std::array<double, 3> fdem::solid::computeForces()
 
     // Joints: pair forces, then gather per node
     double Wj = 0;
+    fractureStep_ = 0;
     if (d.nJoints_ > 0)
     {
-        if (auto* ej = dynamic_cast<elasticJoint*>(jointLaw_.get()))
+        jointKernelData in;
+        in.jointClass = jointClass_.data();
+        in.broken = jointBroken_.data();
+        in.elementAlphaP = poroActive_ ? elementAlphaP_.data() : nullptr;
+        if (!jointPairState_.empty())
         {
-            Wj = jointPairForces<Dim>(d, *ej, x_, jointForce_);
+            in.state = jointPairState_.data();
+            in.breaking = jointBreaking_.data();
+        }
+
+        // Devirtualised where all classes have the same law type
+        const jointLaw* L[2] = {jointLaws_[0].get(), jointLaws_[1].get()};
+        const auto* e0 = dynamic_cast<const elasticJoint*>(L[0]);
+        const auto* e1 = dynamic_cast<const elasticJoint*>(L[1]);
+        const auto* c0 = dynamic_cast<const cohesiveJoint*>(L[0]);
+        const auto* c1 = dynamic_cast<const cohesiveJoint*>(L[1]);
+        std::array<double, 3> r;
+        if (e0 && e1)
+        {
+            const elasticJoint* E[2] = {e0, e1};
+            r = jointPairForces<Dim>(d, E, in, x_, jointForce_);
+        }
+        else if (c0 && c1)
+        {
+            const cohesiveJoint* C[2] = {c0, c1};
+            r = jointPairForces<Dim>(d, C, in, x_, jointForce_);
         }
         else
         {
-            Wj = jointPairForces<Dim>(d, *jointLaw_, x_, jointForce_);
+            r = jointPairForces<Dim>(d, L, in, x_, jointForce_);
         }
+        Wj = r[0];
+        fractureStep_ = r[1];
+        if (r[2] > 0) recordBreaking<Dim>();
         jointGather<Dim>(d, jointForce_, f_);
     }
 
@@ -253,6 +363,15 @@ void fdem::solid::stepDim(const double dt)
 
     // Forces at t_n on x_n (viscous part with the lagged v_{n-1/2})
     const std::array<double, 3> w = computeForces<Dim>();
+
+    // Contact forces (penalty energy, friction power) onto f_
+    std::array<double, 2> wc{{0, 0}};
+    if (contact_)
+    {
+        if (jointStateChanged_) contact_->updateTopology(jointBroken_);
+        jointStateChanged_ = false;
+        wc = contact_->addForces(x_, v_, mass_, dt, f_);
+    }
     bcs.addSurfaceLoads(*disc_, time_, x_, f_);
 
     // Surface-load power, first half (v_{n-1/2}); second half below
@@ -344,7 +463,10 @@ void fdem::solid::stepDim(const double dt)
     energy_.kinetic = ns[0];
     energy_.elasticElements = w[0];
     energy_.elasticJoints = w[2];
-    energy_.dissipated += dt*(w[1] + ns[2]);
+    energy_.contact = wc[0];
+    energy_.dissipated += dt*(w[1] + ns[2] + wc[1]);
+    energy_.dissipated += fractureStep_;
+    energy_.fracture += fractureStep_;
     energy_.externalWork += dt*(ns[1] + Pload + Preact);
 
     time_ += dt;
@@ -412,6 +534,144 @@ std::array<int, 6> fdem::solid::jointNodes(int j) const
     return p;
 }
 
+template<int Dim>
+void fdem::solid::recordBreaking()
+{
+    // Serial, in joint order: deterministic for any thread count
+    const discretisation& d = *disc_;
+    for (int j = 0; j < d.nJoints_; ++j)
+    {
+        const signed char m = jointBreaking_[j];
+        if (m < 0) continue;
+        jointBreaking_[j] = -1;
+        crack c;
+        c.joint = j;
+        c.mode = m;
+        c.time = time_;
+        c.interGrain = jointClass_[j] == 1;
+        for (int q = 0; q < 2*Dim; ++q)
+        {
+            const int n = d.jointNodes_[size_t(j)*2*Dim + q];
+            for (int k = 0; k < Dim; ++k) c.position[k] += x_[k][n]/(2*Dim);
+        }
+        jointMode_[j] = m;
+        jointBreakTime_[j] = time_;
+        if (m >= 1 && m <= 3) ++nMode_[m - 1];
+        cracks_.push_back(c);
+        setJointBroken(j);
+    }
+}
+
+
+int fdem::solid::nInterGrainJoints() const
+{
+    int n = 0;
+    for (const unsigned char c : jointClass_) n += c;
+    return n;
+}
+
+
+double fdem::solid::jointClassContactPenalty(const int cls) const
+{
+    if (cls < 0 || cls > 1)
+    {
+        throw error(msg("jointClassContactPenalty: class ", cls,
+            ": allowed 0 (intraGrain) or 1 (interGrain)"));
+    }
+    return classKc_[cls];
+}
+
+
+fdem::jointStatus fdem::solid::jointState(const int j) const
+{
+    if (jointBroken_[j]) return jointStatus::broken;
+    return jointDamage(j) > 0 ? jointStatus::damaged : jointStatus::intact;
+}
+
+
+double fdem::solid::jointDamage(const int j) const
+{
+    if (jointBroken_[j]) return 1;
+    double D = 0;
+    if (!jointPairState_.empty())
+    {
+        for (int p = 0; p < dim_; ++p)
+        {
+            D = std::max(D, jointPairState_[size_t(j)*dim_ + p].D);
+        }
+    }
+    return std::min(D, 1.0);
+}
+
+
+void fdem::solid::elementPorePressure(std::vector<double>& p) const
+{
+    const discretisation& d = *disc_;
+    const int nE = d.nElements_;
+    p.resize(nE);
+    for (int e = 0; e < nE; ++e)
+    {
+        const stVenantKirchhoff& m = materials_[elementMaterial_[e]];
+        const int nv = dim_ + 1;
+        if (dim_ == 2)
+        {
+            double xe[3][2];
+            simplexElement<2>::mat DmInv;
+            for (int k = 0; k < nv; ++k)
+            {
+                for (int c = 0; c < 2; ++c) xe[k][c] = x_[c][e*nv + k];
+            }
+            for (int r = 0; r < 2; ++r)
+            {
+                for (int q = 0; q < 2; ++q) DmInv(r, q) = d.DmInv_[r*2 + q][e];
+            }
+            p[e] = simplexElement<2>::porePressure(xe, DmInv, m);
+        }
+        else
+        {
+            double xe[4][3];
+            simplexElement<3>::mat DmInv;
+            for (int k = 0; k < nv; ++k)
+            {
+                for (int c = 0; c < 3; ++c) xe[k][c] = x_[c][e*nv + k];
+            }
+            for (int r = 0; r < 3; ++r)
+            {
+                for (int q = 0; q < 3; ++q) DmInv(r, q) = d.DmInv_[r*3 + q][e];
+            }
+            p[e] = simplexElement<3>::porePressure(xe, DmInv, m);
+        }
+    }
+}
+
+
+void fdem::solid::setJointBroken(const int j, const bool broken)
+{
+    if (j < 0 || j >= disc_->nJoints_)
+    {
+        throw error(msg("setJointBroken: joint ", j, ": allowed 0..",
+            disc_->nJoints_ - 1));
+    }
+    if (bool(jointBroken_[j]) != broken)
+    {
+        jointBroken_[j] = broken;
+        jointStateChanged_ = true;
+    }
+}
+
+
+fdem::fragmentInfo fdem::solid::fragments() const
+{
+    std::vector<char> anchored(disc_->nElements_, 0);
+    for (const auto& c : bcs_->bc_)
+    {
+        if (c.set.type != bcType::fixed) continue;
+        for (const int n : c.nodes) anchored[n/(dim_ + 1)] = 1;
+    }
+    return fragmentFinder(*disc_).find(jointBroken_, disc_->V0_, anchored);
+}
+
+
 void fdem::solid::clearExternalForces()
 {
     for (auto& f : fExt_) std::fill(f.begin(), f.end(), 0.0);
@@ -454,7 +714,7 @@ void fdem::solid::elementStressDim(stressField& s) const
     s.sigma1.resize(nE);
     s.sigma3.resize(nE);
 
-    #pragma omp parallel for schedule(static)
+    #pragma omp parallel for schedule(static) if(nE >= minParallelChunks*loopChunk)
     for (int e = 0; e < nE; ++e)
     {
         double xe[nv][Dim];

@@ -52,6 +52,8 @@ SourceFiles
 #include "solidSettings.H"
 #include "conformingMesh.H"
 #include "stVenantKirchhoff.H"
+#include "fragmentFinder.H"
+#include "jointLaw.H"
 
 #include <array>
 #include <memory>
@@ -62,7 +64,7 @@ namespace fdem
 {
 
 class discretisation;
-class jointLaw;
+class contact;
 class boundaryConditions;
 
 //- Energies [J] (per metre thickness in 2D)
@@ -84,6 +86,15 @@ struct energies
     //  prescribed motion (reactions), time-integrated since the start
     double externalWork = 0;
 
+    //- Contact penalty energy at t_n (friction dissipation is in
+    //  dissipated)
+    double contact = 0;
+
+    //- Fracture dissipation of the cohesive joints (damage growth and the
+    //  stored energy of joints at breaking), time-integrated since the
+    //  start; included in dissipated
+    double fracture = 0;
+
     //- elasticElements + elasticJoints
     double elastic() const { return elasticElements + elasticJoints; }
 
@@ -91,7 +102,7 @@ struct energies
     //  initial value) when energy is conserved
     double balance() const
     {
-        return kinetic + elastic() + dissipated - externalWork;
+        return kinetic + elastic() + contact + dissipated - externalWork;
     }
 };
 
@@ -113,6 +124,30 @@ struct groupLoad
     //  pressure groups, zero for monitor groups
     std::array<double, 3> force{{0, 0, 0}};
 };
+
+
+//- A broken joint (VTK "cracks" dataset, cracks.dat)
+struct crack
+{
+    //- Joint index
+    int joint = -1;
+
+    //- Failure mode: 1 tensile, 2 shear, 3 mixed (fdem::failureMode)
+    signed char mode = -1;
+
+    //- Time of breaking [s]
+    double time = 0;
+
+    //- Facet centroid at breaking (current positions) [m]
+    std::array<double, 3> position{{0, 0, 0}};
+
+    //- Inter-grain joint (its elements in different cell groups)
+    bool interGrain = false;
+};
+
+
+//- State of a joint
+enum class jointStatus { intact, damaged, broken };
 
 
 //- Element stresses (Cauchy, elastic part incl. in-situ stress)
@@ -262,6 +297,80 @@ public:
         //  (jointNodes(j)[2p], jointNodes(j)[2p+1]), dim pairs
         std::array<int, 6> jointNodes(int j) const;
 
+        //- Joint state: jointBroken()[j] != 0 once joint j is broken (all
+        //  intact at construction). The fracture law marks joints with
+        //  setJointBroken(); contact and fragments follow at the next step
+        //  (a broken joint's faces become contact surfaces). The joint
+        //  law itself must stop carrying tension on a broken joint.
+        const std::vector<char>& jointBroken() const { return jointBroken_; }
+        void setJointBroken(int j, bool broken = true);
+
+
+    // Contact and fragments
+
+        //- The contact (nullptr for contactModel "none")
+        const contact* contactPtr() const { return contact_.get(); }
+
+        //- Fragments over the intact joints; anchored: elements with a
+        //  node in a "fixed" group (see fragmentFinder for the detached
+        //  volume)
+        fragmentInfo fragments() const;
+
+
+    // Fracture (cohesive joint law) and grain-based model
+
+        //- Class of each joint: 0 intra-grain (both elements in the same
+        //  cell group), 1 inter-grain
+        const std::vector<unsigned char>& jointClass() const
+        {
+            return jointClass_;
+        }
+
+        //- Number of inter-grain joints
+        int nInterGrainJoints() const;
+
+        //- Contact penalty k_c [Pa] given for a joint class (0 intra, 1
+        //  inter; < 0: not given), for the contact
+        double jointClassContactPenalty(int cls) const;
+
+        //- State of joint j: intact (D = 0), damaged (0 < D < 1), broken
+        jointStatus jointState(int j) const;
+
+        //- Damage of joint j: largest D of its pairs, 1 when broken
+        double jointDamage(int j) const;
+
+        //- Failure mode per joint: -1 intact (not broken by the law),
+        //  1 tensile, 2 shear, 3 mixed
+        const std::vector<signed char>& jointFailureMode() const
+        {
+            return jointMode_;
+        }
+
+        //- Time of breaking per joint [s] (-1: not broken by the law)
+        const std::vector<double>& jointBreakTime() const
+        {
+            return jointBreakTime_;
+        }
+
+        //- Joints broken by the law, in order of breaking
+        const std::vector<crack>& cracks() const { return cracks_; }
+
+        //- Counts of broken joints by failure mode (cracks.dat)
+        int nTensile() const { return nMode_[0]; }
+        int nShear() const { return nMode_[1]; }
+        int nMixed() const { return nMode_[2]; }
+
+
+    // Pore pressure
+
+        //- Whether any material has pore pressure
+        bool poroActive() const { return poroActive_; }
+
+        //- Pore pressure [Pa] (positive compressive) of every element at
+        //  the current positions (p0, 0 by default, where a material has
+        //  none); resizes p
+        void elementPorePressure(std::vector<double>& p) const;
+
 
     // Output
 
@@ -283,7 +392,31 @@ private:
         std::unique_ptr<discretisation> disc_;
 
         //- Joint traction law (replaceable: cohesive law later)
-        std::unique_ptr<jointLaw> jointLaw_;
+        std::vector<std::unique_ptr<jointLaw>> jointLaws_;
+
+        //- Joint class per joint (index into jointLaws_), contact
+        //  penalty per class
+        std::vector<unsigned char> jointClass_;
+        std::array<double, 2> classKc_{{-1, -1}};
+
+        //- Per-pair history (laws that can break; else empty)
+        std::vector<jointPairState> jointPairState_;
+
+        //- Failure mode being set by the joint kernel, mode and time of
+        //  breaking per joint, the broken list, counts by mode
+        std::vector<signed char> jointBreaking_;
+        std::vector<signed char> jointMode_;
+        std::vector<double> jointBreakTime_;
+        std::vector<crack> cracks_;
+        std::array<int, 3> nMode_{{0, 0, 0}};
+
+        //- Fracture dissipation of the last force evaluation [J]
+        double fractureStep_ = 0;
+
+        //- Pore pressure: any material has it; alpha p per element at the
+        //  last force evaluation
+        bool poroActive_ = false;
+        std::vector<double> elementAlphaP_;
 
         //- Boundary conditions
         std::unique_ptr<boundaryConditions> bcs_;
@@ -316,6 +449,14 @@ private:
 
         energies energy_;
 
+        //- Joint broken flags, and whether they changed since contact
+        //  last saw them
+        std::vector<char> jointBroken_;
+        bool jointStateChanged_ = false;
+
+        //- Contact (none: nullptr)
+        std::unique_ptr<contact> contact_;
+
 
     // Private member functions
 
@@ -325,6 +466,7 @@ private:
         template<int Dim> void stepDim(double dt);
         template<int Dim> void elementStressDim(stressField& s) const;
         void estimateCriticalStep();
+        template<int Dim> void recordBreaking();
 };
 
 } // End namespace fdem

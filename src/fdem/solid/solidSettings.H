@@ -39,6 +39,8 @@ Usage
 #ifndef fdem_solidSettings_H
 #define fdem_solidSettings_H
 
+#include "modelCoeffs.H"
+
 #include <array>
 #include <map>
 #include <string>
@@ -69,12 +71,21 @@ struct materialSettings
 
     //- Initial (in-situ) stress [Pa], xx yy zz xy yz xz, tension positive;
     //  added to the constitutive stress (as a second Piola-Kirchhoff
-    //  pre-stress, so it rotates with the body)
+    //  pre-stress, so it rotates with the body). With pore pressure it is
+    //  the total stress; the effective stress is initialStress + alpha p0 I
     std::array<double, 6> initialStress{{0, 0, 0, 0, 0, 0}};
+
+    //- Pore-pressure model (src/fdem/poro): "none" or "biotUndrained"
+    std::string poroModel = "none";
+
+    //- Its coefficients (<model>Coeffs); biotUndrained: B (Skempton),
+    //  nuU (optional, default nu/0.6), p0 [Pa] (optional, default 0)
+    modelCoeffs poroCoeffs{"biotUndrainedCoeffs"};
 };
 
 
-//- Joint (interface) elements between all pairs of neighbouring elements
+//- Joint (interface) elements between all pairs of neighbouring elements,
+//  or one class of them (grain-based model: solidSettings::jointClasses)
 struct jointSettings
 {
     //- Normal penalty k_n [Pa], > 0 (report Table 4: 415.5 GPa, 2.77 GPa)
@@ -82,6 +93,20 @@ struct jointSettings
 
     //- Tangential penalty k_t [Pa]; < 0: take k_n
     double kt = -1;
+
+    //- Joint law (src/fdem/joints): "elastic" (never breaks) or
+    //  "cohesive" (Munjiza's fracture law)
+    std::string model = "elastic";
+
+    //- Its coefficients (<model>Coeffs); kn, kt above are added unless
+    //  given here. cohesive: ft, c [Pa], phi [deg] or kMu, GI, GII
+    //  [J/m^2], softening (munjiza | linear), modeThreshold
+    modelCoeffs coeffs{"cohesiveCoeffs"};
+
+    //- Contact penalty k_c [Pa] of this class (report Table 4); < 0: not
+    //  given. Not used by the joint law: a pass-through for the contact
+    //  (solid::jointClassContactPenalty)
+    double kc = -1;
 };
 
 
@@ -129,8 +154,13 @@ struct solidSettings
     //- Materials by cell physical group name (or tag as a string)
     std::map<std::string, materialSettings> materials;
 
-    //- Joint penalties
+    //- Joint penalties and law (the default class)
     jointSettings joints;
+
+    //- Grain-based model: joint classes "intraGrain" (both elements in
+    //  the same cell group) and "interGrain" (different cell groups); a
+    //  class not given here uses joints
+    std::map<std::string, jointSettings> jointClasses;
 
     //- Boundary conditions, applied in order (a later constraint on the
     //  same node component overrides an earlier one)
@@ -141,6 +171,13 @@ struct solidSettings
 
     //- Time-step safety factor on the critical-step estimate, in (0, 1]
     double safetyFactor = 0.5;
+
+    //- Contact model (src/fdem/contact): "none" (no contact, costs
+    //  nothing) or a registered contactModel, e.g. "penalty"
+    std::string contactModel = "none";
+
+    //- Its coefficients (<model>Coeffs), e.g. penalty: kc [Pa], friction
+    modelCoeffs contactCoeffs{"penaltyCoeffs"};
 };
 
 } // End namespace fdem

@@ -72,7 +72,67 @@ fdem::materialSettings Foam::fdemProperties::readMaterial
         // OpenFOAM orders xx xy xz yy yz zz; the core xx yy zz xy yz xz
         m.initialStress = {{s0.xx(), s0.yy(), s0.zz(), s0.xy(), s0.yz(), s0.xz()}};
     }
+    m.poroModel = dict.getOrDefault<word>("poroModel", "none");
+    m.poroCoeffs = readCoeffs(dict, m.poroModel);
     return m;
+}
+
+
+fdem::modelCoeffs Foam::fdemProperties::readCoeffs
+(
+    const dictionary& dict,
+    const word& model
+)
+{
+    const word coeffsName = model + "Coeffs";
+    fdem::modelCoeffs c(dict.name() + "." + coeffsName);
+    const dictionary* cd = dict.findDict(coeffsName);
+    if (!cd)
+    {
+        return c;
+    }
+    for (const entry& e : *cd)
+    {
+        if (e.isDict())
+        {
+            FatalIOErrorInFunction(*cd)
+                << "entry '" << e.keyword() << "' in " << cd->name()
+                << " is a dictionary: allowed a number or a word"
+                << exit(FatalIOError);
+        }
+        ITstream& is = e.stream();
+        token t(is);
+        if (t.isNumber())
+        {
+            c.set(e.keyword(), t.number());
+        }
+        else if (t.isWord())
+        {
+            c.setWord(e.keyword(), t.wordToken());
+        }
+        else
+        {
+            FatalIOErrorInFunction(*cd)
+                << "entry '" << e.keyword() << "' in " << cd->name()
+                << " is neither a number nor a word" << exit(FatalIOError);
+        }
+    }
+    return c;
+}
+
+
+fdem::jointSettings Foam::fdemProperties::readJointClass
+(
+    const dictionary& dict
+)
+{
+    fdem::jointSettings j;
+    j.kn = getAbove(dict, "kn", 0);
+    j.kt = getAboveOrDefault(dict, "kt", j.kn, 0);
+    j.kc = getAboveOrDefault(dict, "kc", -1, 0);
+    j.model = dict.getOrDefault<word>("model", "elastic");
+    j.coeffs = readCoeffs(dict, j.model);
+    return j;
 }
 
 
@@ -204,9 +264,28 @@ void Foam::fdemProperties::readSettings()
     }
 
     const dictionary& joints = dict.subDict("joints");
-    settings_.joints.kn = getAbove(joints, "kn", 0);
-    settings_.joints.kt =
-        getAboveOrDefault(joints, "kt", settings_.joints.kn, 0);
+    settings_.joints = readJointClass(joints);
+    for (const word cls : {"intraGrain", "interGrain"})
+    {
+        if (joints.found(cls))
+        {
+            // A class inherits what it does not set from 'joints'
+            dictionary classDict(joints);
+            classDict.remove("intraGrain");
+            classDict.remove("interGrain");
+            const dictionary& own = joints.subDict(cls);
+            classDict.merge(own);
+            classDict.name() = own.name();
+            settings_.jointClasses[cls] = readJointClass(classDict);
+        }
+    }
+
+    if (dict.found("contact"))
+    {
+        const dictionary& contact = dict.subDict("contact");
+        settings_.contactModel = contact.get<word>("model");
+        settings_.contactCoeffs = readCoeffs(contact, settings_.contactModel);
+    }
 
     if (dict.found("boundaryConditions"))
     {

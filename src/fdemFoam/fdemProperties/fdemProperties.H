@@ -27,7 +27,14 @@ Usage
             rho             2000;          // density [kg/m^3]
             damping         0;             // viscous damping mu [Pa s]
             massDamping     0;             // mass damping alpha [1/s]
-            initialStress   (0 0 0 0 0 0); // in-situ xx yy zz xy yz xz [Pa]
+            initialStress   (0 0 0 0 0 0); // in-situ (xx xy xz yy yz zz) [Pa]
+            poroModel       none;          // none | biotUndrained
+            biotUndrainedCoeffs
+            {
+                B           0.8;           // Skempton's coefficient
+                nuU         0.44;          // undrained Poisson's ratio (nu/0.6)
+                p0          0.1e6;         // initial (back) pore pressure [Pa]
+            }
         }
     }
 
@@ -35,6 +42,31 @@ Usage
     {
         kn              1.95e12;           // normal penalty [Pa]
         kt              1.95e12;           // tangential penalty [Pa]
+        kc              1.95e12;           // contact penalty [Pa] (GBM class)
+        model           cohesive;          // elastic | cohesive
+        cohesiveCoeffs
+        {
+            ft          3.5e6;             // tensile strength [Pa]
+            c           17.5e6;            // cohesion [Pa]
+            phi         23;                // friction angle [deg] (or kMu)
+            GI          8.2;               // mode I energy [J/m^2]
+            GII         171.7;             // mode II energy [J/m^2]
+            softening   munjiza;           // munjiza | linear
+        }
+        // Grain-based model: joints inside one cell group and between two
+        // (optional; each as 'joints', missing entries taken from joints)
+        intraGrain { kn 415.5e9; cohesiveCoeffs { ft 48e6; ... } }
+        interGrain { kn 2.77e9;  cohesiveCoeffs { ft 12e6; ... } }
+    }
+
+    contact
+    {
+        model           penalty;           // none | penalty
+        penaltyCoeffs
+        {
+            kc          1.95e12;           // contact penalty [Pa]
+            friction    0.6;               // Coulomb coefficient
+        }
     }
 
     boundaryConditions                     // one per facet physical group
@@ -61,10 +93,19 @@ Usage
         rho             | density [kg/m^3], > 0                | yes      |
         damping         | viscous damping mu [Pa s], >= 0      | no       | 0
         massDamping     | mass-proportional damping [1/s], >= 0 | no      | 0
-        initialStress   | in-situ stress (xx yy zz xy yz xz) [Pa] | no    | 0
+        initialStress   | in-situ stress, symmTensor (xx xy xz yy yz zz) [Pa], tension positive | no | 0
+        poroModel       | pore pressure: none or biotUndrained | no      | none
+        biotUndrainedCoeffs | B (0 < B <= 1), nuU (nu < nuU < 0.5), p0 [Pa, compression positive] | with biotUndrained | nuU = nu/0.6, p0 = 0
         joints          | joint penalties                      | yes      |
         kn              | normal penalty [Pa], > 0             | yes      |
         kt              | tangential penalty [Pa], > 0         | no       | kn
+        kc              | contact penalty of the class [Pa]    | no       |
+        model (joints)  | joint law: elastic or cohesive       | no       | elastic
+        cohesiveCoeffs  | ft, c [Pa], phi [deg] or kMu, GI, GII [J/m^2], softening (munjiza, linear) | with cohesive |
+        intraGrain, interGrain | joint classes of the grain-based model | no | joints
+        contact         | contact model and its Coeffs         | no       | none
+        model (contact) | none or penalty                      | no       | none
+        penaltyCoeffs   | kc [Pa], friction, kt, stickFactor, buffer [m] | with penalty |
         boundaryConditions | dictionary of facet groups        | no       | none
         type            | fixed, velocity, traction, pressure, monitor | yes |
         value           | vector [m/s or Pa]; scalar [Pa] for pressure | for velocity, traction, pressure |
@@ -118,6 +159,17 @@ class fdemProperties
 
         //- Read one material sub-dictionary
         static fdem::materialSettings readMaterial(const dictionary& dict);
+
+        //- Read a joint class (joints, intraGrain, interGrain)
+        static fdem::jointSettings readJointClass(const dictionary& dict);
+
+        //- The <model>Coeffs sub-dictionary of a selected model, as the
+        //  core's modelCoeffs (scalars and words); empty if absent
+        static fdem::modelCoeffs readCoeffs
+        (
+            const dictionary& dict,
+            const word& model
+        );
 
         //- Read one boundary-condition sub-dictionary
         static fdem::boundaryConditionSettings readBoundaryCondition

@@ -53,6 +53,43 @@ void Foam::functionObjects::fdemSolid::writeFileHeaders()
         }
     }
     l << endl;
+
+    cracksFile_ = createFile("cracks");
+    OFstream& c = cracksFile_();
+    writeHeader(c, "Broken joints by failure mode (1 tensile, 2 shear, 3 mixed)");
+    writeCommented(c, "Time");
+    for (const char* col : {"nTensile", "nShear", "nMixed", "nCracks", "mixedShare"})
+    {
+        writeTabbed(c, col);
+    }
+    c << endl;
+
+    fragmentsFile_ = createFile("fragments");
+    OFstream& f = fragmentsFile_();
+    writeHeader
+    (
+        f,
+        solid_->dim() == 2
+      ? "Fragments; detached area [m^2] (per metre thickness)"
+      : "Fragments; detached volume [m^3]"
+    );
+    writeCommented(f, "Time");
+    writeTabbed(f, "nFragments");
+    writeTabbed(f, "detachedVolume");
+    f << endl;
+}
+
+
+void Foam::functionObjects::fdemSolid::updateFragments()
+{
+    const label nCracks = label(solid_->cracks().size());
+    if (nCracks != nCracksAtFragments_)
+    {
+        const fdem::fragmentInfo frag = solid_->fragments();
+        nFragments_ = frag.nFragments;
+        detachedVolume_ = frag.detachedVolume;
+        nCracksAtFragments_ = nCracks;
+    }
 }
 
 
@@ -77,6 +114,17 @@ void Foam::functionObjects::fdemSolid::writeDatFiles()
         for (int i = 0; i < 3; ++i) l << tab << g.force[i];
     }
     l << endl;
+
+    const label nCracks = solid_->nTensile() + solid_->nShear() + solid_->nMixed();
+    OFstream& c = cracksFile_();
+    writeCurrentTime(c);
+    c   << tab << solid_->nTensile() << tab << solid_->nShear()
+        << tab << solid_->nMixed() << tab << nCracks
+        << tab << (nCracks ? scalar(solid_->nMixed())/nCracks : 0) << endl;
+
+    OFstream& f = fragmentsFile_();
+    writeCurrentTime(f);
+    f << tab << nFragments_ << tab << detachedVolume_ << endl;
 }
 
 
@@ -94,6 +142,9 @@ Foam::functionObjects::fdemSolid::fdemSolid
     properties_(),
     solid_(),
     vtk_(),
+    nCracksAtFragments_(-1),
+    nFragments_(1),
+    detachedVolume_(0),
     log_(true),
     nSubSteps_(0),
     clock_(),
@@ -172,6 +223,7 @@ bool Foam::functionObjects::fdemSolid::execute()
         }
     }
     nSubSteps_ += nSub;
+    updateFragments();
 
     if (log_)
     {
@@ -183,7 +235,10 @@ bool Foam::functionObjects::fdemSolid::execute()
             << " s, step " << time_.timeIndex()
             << ", " << nSub << " sub-steps (" << nSubSteps_ << " in all)"
             << ", kinetic " << en.kinetic << " J, elastic " << en.elastic()
-            << " J, wall " << wall << " s, ETA "
+            << " J, cracks " << solid_->nTensile() << " tensile "
+            << solid_->nShear() << " shear " << solid_->nMixed()
+            << " mixed, fragments " << nFragments_
+            << ", wall " << wall << " s, ETA "
             << (done > 0 ? label(wall*toGo/done + 0.5) : label(0)) << " s"
             << endl;
     }

@@ -23,6 +23,12 @@ Description
       - postProcessing/<name>/<startTime>/loads.dat: time, then for each
         boundary condition its mean displacement (3) [m] and force (3) [N]
         (the reaction for fixed and velocity groups);
+      - postProcessing/<name>/<startTime>/cracks.dat: time, broken joints
+        by failure mode (tensile, shear, mixed), total, mixed-mode share;
+      - postProcessing/<name>/<startTime>/fragments.dat: time, number of
+        fragments, volume detached from the main body [m^3; m^2 in 2D]
+        (see fdem::fragmentFinder: minus the fragments anchored by fixed
+        groups, or minus the largest when nothing is fixed);
       - VTK/<name>/<name>_N.vtu, listed in VTK/<name>.pvd, at the write times of this
         function object (see Foam::solidVtkOutput for the fields).
     Progress is logged every step: time, solid sub-steps and step size,
@@ -114,6 +120,14 @@ class fdemSolid
         //- The .dat files
         autoPtr<OFstream> energyFile_;
         autoPtr<OFstream> loadsFile_;
+        autoPtr<OFstream> cracksFile_;
+        autoPtr<OFstream> fragmentsFile_;
+
+        //- Cracks when the fragments were last found, and what was found:
+        //  fragments change only when joints break
+        label nCracksAtFragments_;
+        label nFragments_;
+        scalar detachedVolume_;
 
         //- Progress to standard output
         bool log_;
@@ -133,6 +147,9 @@ class fdemSolid
 
         //- Append the current state to the .dat files
         void writeDatFiles();
+
+        //- Find the fragments again if joints broke since the last time
+        void updateFragments();
 
         //- No copy construct
         fdemSolid(const fdemSolid&) = delete;

@@ -19,6 +19,10 @@ Foam::solidVtkOutput::solidVtkOutput
     name_(name),
     ascii_(ascii),
     series_(new fdem::vtkSeriesWriter(caseDir/"VTK"/(name + ".pvd"))),
+    crackSeries_
+    (
+        new fdem::vtkSeriesWriter(caseDir/"VTK"/(name + "Cracks.pvd"))
+    ),
     nWritten_(0)
 {}
 
@@ -87,9 +91,84 @@ Foam::fileName Foam::solidVtkOutput::write
     vtk.addCellData("differentialStress", diff);
     vtk.addCellData("group", solid.elementGroup());
 
+    // Fragment ids are renumbered so that the largest is 0
+    const fdem::fragmentInfo frag = solid.fragments();
+    std::vector<int> fragment(frag.elementFragment);
+    for (int& f : fragment)
+    {
+        f = (f == frag.largest) ? 0 : (f < frag.largest ? f + 1 : f);
+    }
+    vtk.addCellData("fragment", fragment);
+
+    if (solid.poroActive())
+    {
+        std::vector<double> p;
+        solid.elementPorePressure(p);
+        vtk.addCellData("porePressure", p);
+    }
+
     const fileName file = dir_/(name_ + "_" + Foam::name(nWritten_) + ".vtu");
     series_->write(vtk, time, file);
+    writeCracks(solid, time);
     ++nWritten_;
+    return file;
+}
+
+
+Foam::fileName Foam::solidVtkOutput::writeCracks
+(
+    const fdem::solid& solid,
+    const scalar time
+)
+{
+    const fileName dir(dir_ + "Cracks");
+    mkDir(dir);
+
+    const int dim = solid.dim();
+    const std::vector<fdem::crack>& cracks = solid.cracks();
+    const int nCracks = int(cracks.size());
+
+    // The facet of each broken joint on its first side: nodes 0, 2 (, 4)
+    std::vector<double> x, y, z;
+    std::vector<int> connectivity;
+    std::vector<int> mode(nCracks), interGrain(nCracks);
+    std::vector<double> breakTime(nCracks);
+    for (int i = 0; i < nCracks; ++i)
+    {
+        const std::array<int, 6> nodes = solid.jointNodes(cracks[i].joint);
+        for (int k = 0; k < dim; ++k)
+        {
+            const int n = nodes[2*k];
+            connectivity.push_back(int(x.size()));
+            x.push_back(solid.x()[n]);
+            y.push_back(solid.y()[n]);
+            z.push_back(solid.z()[n]);
+        }
+        mode[i] = cracks[i].mode;
+        breakTime[i] = cracks[i].time;
+        interGrain[i] = cracks[i].interGrain;
+    }
+
+    fdem::vtkWriter vtk
+    (
+        ascii_ ? fdem::vtkWriter::format::ascii
+               : fdem::vtkWriter::format::appended
+    );
+    vtk.setTime(time);
+    vtk.setPoints(x, y, z);
+    vtk.setCells
+    (
+        connectivity,
+        dim,
+        dim == 2 ? fdem::vtkWriter::line : fdem::vtkWriter::triangle
+    );
+    vtk.addCellData("mode", mode);
+    vtk.addCellData("time", breakTime);
+    vtk.addCellData("interGrain", interGrain);
+
+    const fileName file =
+        dir/(name_ + "Cracks_" + Foam::name(nWritten_) + ".vtu");
+    crackSeries_->write(vtk, time, file);
     return file;
 }
 

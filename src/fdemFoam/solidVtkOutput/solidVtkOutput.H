@@ -12,7 +12,13 @@ Description
       point data: displacement [m], velocity [m/s];
       cell data:  stress (Cauchy, tension positive) [Pa], sigma1, sigma3,
                   differentialStress = sigma1 - sigma3 [Pa], group (cell
-                  physical group tag: material / grain).
+                  physical group tag: material / grain), fragment (the
+                  element's fragment; 0 is the largest), porePressure [Pa,
+                  compression positive] where a material has pore pressure.
+    The broken joints are a dataset of their own, VTK/<name>Cracks/ and
+    VTK/<name>Cracks.pvd: one line (2D) or triangle (3D) per broken joint,
+    on its first side's current nodes, with cell data mode (1 tensile,
+    2 shear, 3 mixed), time [s] of breaking and interGrain (0 or 1).
 
 SourceFiles
     solidVtkOutput.C
@@ -52,8 +58,9 @@ class solidVtkOutput
         //- ASCII (else appended binary)
         bool ascii_;
 
-        //- The series (pvd, vtu.series)
+        //- The series (pvd, vtu.series) of the solid and of its cracks
         std::unique_ptr<fdem::vtkSeriesWriter> series_;
+        std::unique_ptr<fdem::vtkSeriesWriter> crackSeries_;
 
         //- Number of files written
         label nWritten_;
@@ -71,6 +78,9 @@ public:
 
         //- Write the solid at its current state; returns the file written
         fileName write(const fdem::solid& solid, const scalar time);
+
+        //- Write the broken joints; returns the file written
+        fileName writeCracks(const fdem::solid& solid, const scalar time);
 };
 
 

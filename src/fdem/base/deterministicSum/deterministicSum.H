@@ -25,6 +25,9 @@ namespace fdem
 //- Chunk length: large enough to amortise, small enough to balance
 constexpr int loopChunk = 2048;
 
+//- Fewest chunks worth a thread team
+constexpr int minParallelChunks = 4;
+
 //- body(i, acc) for i in [0, n); returns the sums of acc
 template<int N, class Body>
 inline std::array<double, N> chunkedLoop(const int n, Body&& body)
@@ -32,7 +35,10 @@ inline std::array<double, N> chunkedLoop(const int n, Body&& body)
     const int nChunks = (n + loopChunk - 1)/loopChunk;
     std::vector<std::array<double, N>> part(nChunks);
 
-    #pragma omp parallel for schedule(static)
+    // Few chunks: no thread team, whose start and barrier cost more than
+    // the work (and far more when another process holds a core: a spinning
+    // thread then takes half of the core the serial part runs on)
+    #pragma omp parallel for schedule(static) if(nChunks >= minParallelChunks)
     for (int c = 0; c < nChunks; ++c)
     {
         std::array<double, N> acc{};

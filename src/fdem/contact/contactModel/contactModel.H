@@ -9,8 +9,8 @@ Description
     (triangles in 2D, tetrahedra in 3D): given the current positions,
     velocities and masses of the 2(dim+1) nodes and which faces of each
     element are free (exposed: no joint, or a broken one), it returns the
-    nodal forces on both elements, the stored (penalty) energy and the
-    friction power. The pair kernel writes only its own output, so the
+    nodal forces on both elements, the stored (penalty) energy, the
+    friction power and its per-pair history (friction stick), updated. The pair kernel writes only its own output, so the
     caller may evaluate pairs in parallel.
 
     Selection: contactModel::New(type, coeffs); an unknown type throws
@@ -57,6 +57,11 @@ struct contactPairInput
 
     //- Time step [s] (friction regularisation)
     double dt;
+
+    //- Per-pair model state (friction: tangential stick displacement of
+    //  face f of side s, component c), from the last step; zero for a new
+    //  pair
+    double history[2][4][3];
 };
 
 
@@ -72,6 +77,9 @@ struct contactPairOutput
 
     //- Any force at all (the elements overlap)
     bool touching;
+
+    //- Updated per-pair state
+    double history[2][4][3];
 };
 
 
@@ -122,6 +130,10 @@ public:
 
     //- Search buffer [m] (< 0: the contact class picks a default)
     virtual double buffer() const { return -1; }
+
+    //- Whether the model keeps per-pair history (the contact class then
+    //  carries it over re-detections)
+    virtual bool hasHistory() const { return false; }
 };
 
 } // End namespace fdem

@@ -48,7 +48,7 @@ struct vertex
 };
 
 
-//- Fixed-capacity list of K-simplices (enough for K+1 clips... 4 planes)
+//- Fixed-capacity list of K-simplices, enough for clipping by 4 planes
 template<int K>
 struct simplexList
 {

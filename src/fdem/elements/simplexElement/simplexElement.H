@@ -12,7 +12,9 @@ Description
         P = F S + J sigma_visc F^-T
         f_k = -V0 P Dm^-T e_k,  f_0 = -sum_k f_k
 
-    with S, sigma_visc from stVenantKirchhoff. The kernel reads and writes
+    with S, sigma_visc from stVenantKirchhoff, plus the undrained pore term
+    P_p = -alpha (p - p0) F^-T when the material has pore pressure (see
+    biotUndrained). The kernel reads and writes
     only its own dim+1 nodes.
 
 \*---------------------------------------------------------------------------*/
@@ -23,6 +25,8 @@ Description
 #include "stVenantKirchhoff.H"
 
 #include <Eigen/Dense>
+
+#include <cmath>
 
 namespace fdem
 {
@@ -62,8 +66,9 @@ struct simplexElement
         S = (m.lambda*E.trace())*mat::Identity() + (2*m.G)*E + preStress(m);
     }
 
-    //- Nodal forces f (added to), elastic energy W and damping power Pd of
-    //  one element. x, v: current positions, velocities of its nodes
+    //- Nodal forces f (added to), elastic energy W, damping power Pd and
+    //  pore pressure p (p0 without pore pressure) of one element. x, v:
+    //  current positions, velocities of its nodes
     static inline void forces
     (
         const double x[Dim + 1][Dim],
@@ -73,7 +78,8 @@ struct simplexElement
         const stVenantKirchhoff& m,
         double f[Dim + 1][Dim],
         double& W,
-        double& Pd
+        double& Pd,
+        double& p
     )
     {
         mat Ds;
@@ -89,6 +95,16 @@ struct simplexElement
           + (preStress(m).cwiseProduct(E)).sum());
 
         mat P = F*S;
+        p = m.poro.p0;
+        if (m.poro.BKu > 0)
+        {
+            // Undrained pore pressure p = p0 - B K_u ln J; Kirchhoff
+            // -alpha (p - p0) I, energy alpha B K_u (ln J)^2/2
+            const double lnJ = std::log(F.determinant());
+            p -= m.poro.BKu*lnJ;
+            P += (m.poro.alpha*m.poro.BKu*lnJ)*F.inverse().transpose();
+            W += V0*0.5*m.poro.alpha*m.poro.BKu*lnJ*lnJ;
+        }
         Pd = 0;
         if (m.mu > 0)
         {
@@ -118,7 +134,25 @@ struct simplexElement
         }
     }
 
-    //- Cauchy stress xx yy zz xy yz xz (elastic + pre-stress)
+    //- Pore pressure [Pa] of one element (p0 without pore pressure)
+    static inline double porePressure
+    (
+        const double x[Dim + 1][Dim],
+        const mat& DmInv,
+        const stVenantKirchhoff& m
+    )
+    {
+        if (!(m.poro.BKu > 0)) return m.poro.p0;
+        mat Ds;
+        for (int k = 1; k <= Dim; ++k)
+        {
+            for (int i = 0; i < Dim; ++i) Ds(i, k-1) = x[k][i] - x[0][i];
+        }
+        return m.poro.p0 - m.poro.BKu*std::log((Ds*DmInv).determinant());
+    }
+
+    //- Cauchy stress xx yy zz xy yz xz (elastic + pre-stress + pore
+    //  pressure: the total stress)
     static inline void cauchy
     (
         const double x[Dim + 1][Dim],
@@ -136,12 +170,19 @@ struct simplexElement
         mat E, S;
         strainStress(F, m, E, S);
         const double J = F.determinant();
-        const mat s = F*S*F.transpose()/J;
+        mat s = F*S*F.transpose()/J;
+        double sp = 0;
+        if (m.poro.BKu > 0)
+        {
+            // Pore part of the total stress, -alpha (p - p0)/J
+            sp = m.poro.alpha*m.poro.BKu*std::log(J)/J;
+            s += sp*mat::Identity();
+        }
         if constexpr (Dim == 2)
         {
             sigma[0] = s(0, 0);
             sigma[1] = s(1, 1);
-            sigma[2] = (m.lambda*E.trace() + m.S0[2])/J;
+            sigma[2] = (m.lambda*E.trace() + m.S0[2])/J + sp;
             sigma[3] = s(0, 1);
             sigma[4] = 0;
             sigma[5] = 0;

@@ -5,7 +5,7 @@ Class
     fdem::elasticJoint
 
 Description
-    Elastic penalty joint (holds, never breaks):
+    Elastic penalty joint (holds, never breaks), selected as "elastic":
 
         t = (k_n/h) delta_n n + (k_t/h) delta_t,
         delta_n = delta.n,  delta_t = delta - delta_n n
@@ -13,6 +13,11 @@ Description
     k_n, k_t [Pa]; h = h_A + h_B, the sum of the two elements' altitudes
     onto the facet, i.e. Y-Geo's sigma = p delta/(2h) for elements of size
     h (delta_p = 2 h f_t / p).
+
+    Coefficients: kn [Pa] > 0; kt [Pa] (optional; < 0 or absent: kt = kn).
+
+SourceFiles
+    elasticJoint.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -35,19 +40,24 @@ class elasticJoint final
 
 public:
 
-    //- From settings; throws fdem::error on kn <= 0
+    //- From coefficients kn, kt; throws fdem::error on kn <= 0
+    explicit elasticJoint(const modelCoeffs& c);
+
+    //- From settings (kn, kt)
     explicit elasticJoint(const jointSettings& s);
 
     std::string type() const override { return "elastic"; }
 
     double traction
     (
-        int,
         const double delta[3],
         const double n[3],
         double h,
-        double t[3]
-    ) override
+        double,
+        jointPairState&,
+        double t[3],
+        double& dissipated
+    ) const override
     {
         const double dn = delta[0]*n[0] + delta[1]*n[1] + delta[2]*n[2];
         const double an = kn_/h, at = kt_/h;
@@ -58,6 +68,7 @@ public:
             t[i] = an*dn*n[i] + at*dt;
             et += dt*dt;
         }
+        dissipated = 0;
         return 0.5*(an*dn*dn + at*et);
     }
 

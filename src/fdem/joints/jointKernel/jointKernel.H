@@ -13,7 +13,8 @@ Description
       2. per node (parallel): gather the pair forces through the
          node -> pair CSR list, in fixed order.
     Law is the concrete law type where known (devirtualised), else
-    jointLaw.
+    jointLaw; one law per joint class (grain-based model: intra-grain and
+    inter-grain joints), per-pair history in jointPairState.
 
 \*---------------------------------------------------------------------------*/
 
@@ -22,18 +23,45 @@ Description
 
 #include "discretisation.H"
 #include "deterministicSum.H"
+#include "jointLaw.H"
 
 #include <cmath>
 
 namespace fdem
 {
 
-//- Pass 1: pair forces into buf; returns the joint elastic energy
+//- Per-joint inputs and outputs of pass 1 (nullptr: absent)
+struct jointKernelData
+{
+    //- Class (index into the laws) of each joint; nullptr: all class 0
+    const unsigned char* jointClass = nullptr;
+
+    //- Broken flags per joint: a broken joint transmits nothing
+    const char* broken = nullptr;
+
+    //- alpha p per element [Pa] (pore pressure), for the effective stress
+    const double* elementAlphaP = nullptr;
+
+    //- Per-pair history (laws that can break); nullptr: none kept
+    jointPairState* state = nullptr;
+
+    //- Output per joint: failure mode (1, 2, 3) if the joint broke in
+    //  this evaluation, else left as it is (laws that can break)
+    signed char* breaking = nullptr;
+};
+
+
+//- Pass 1: pair forces into buf; returns the joint elastic energy, the
+//  energy dissipated by damage in this evaluation (incl. the stored energy
+//  of joints breaking now) and the number of joints breaking now. A joint
+//  breaks when one of its pairs reaches D >= 1; it then transmits nothing
+//  from this evaluation on and its stored energy counts as dissipated.
 template<int Dim, class Law>
-inline double jointPairForces
+inline std::array<double, 3> jointPairForces
 (
     const discretisation& d,
-    Law& law,
+    const Law* const* laws,
+    const jointKernelData& in,
     const std::array<std::vector<double>, 3>& x,
     std::array<std::vector<double>, 3>& buf
 )
@@ -45,12 +73,25 @@ inline double jointPairForces
     double* bx = buf[0].data();
     double* by = buf[1].data();
     double* bz = buf[2].data();
+    constexpr int nv = Dim + 1;
 
-    const auto sums = chunkedLoop<1>
+    return chunkedLoop<3>
     (
         d.nJoints_,
-        [&](const int j, std::array<double, 1>& acc)
+        [&](const int j, std::array<double, 3>& acc)
         {
+            if (in.broken && in.broken[j])
+            {
+                for (int p = 0; p < Dim; ++p)
+                {
+                    const int s = j*Dim + p;
+                    bx[s] = 0;
+                    by[s] = 0;
+                    if constexpr (Dim == 3) bz[s] = 0;
+                }
+                return;
+            }
+            const Law& law = *laws[in.jointClass ? in.jointClass[j] : 0];
             double m[Dim][3], delta[Dim][3];
             for (int p = 0; p < Dim; ++p)
             {
@@ -84,22 +125,59 @@ inline double jointPairForces
             {
                 n[0] /= nn; n[1] /= nn; n[2] /= nn;
             }
+            double alphaP = 0;
+            if (in.elementAlphaP)
+            {
+                alphaP = 0.5*
+                (
+                    in.elementAlphaP[jn[j*Dim*2]/nv]
+                  + in.elementAlphaP[jn[j*Dim*2 + 1]/nv]
+                );
+            }
             const double w = d.jointArea_[j]/Dim;
             const double h = d.jointSize_[j];
-            double e = 0;
+            double e = 0, diss = 0;
+            int brokenPair = -1;
+            jointPairState dummy;
             for (int p = 0; p < Dim; ++p)
             {
-                double t[3];
-                e += law.traction(j*Dim + p, delta[p], n, h, t);
                 const int s = j*Dim + p;
+                jointPairState& st = in.state ? in.state[s] : dummy;
+                double t[3], dp;
+                e += law.traction(delta[p], n, h, alphaP, st, t, dp);
+                diss += dp;
+                if (brokenPair < 0 && st.D >= 1) brokenPair = p;
                 bx[s] = w*t[0];
                 by[s] = w*t[1];
                 if constexpr (Dim == 3) bz[s] = w*t[2];
             }
-            acc[0] += w*e;
+            if (brokenPair >= 0)
+            {
+                // Broken now: nothing transmitted, stored energy released
+                for (int p = 0; p < Dim; ++p)
+                {
+                    const int s = j*Dim + p;
+                    bx[s] = 0;
+                    by[s] = 0;
+                    if constexpr (Dim == 3) bz[s] = 0;
+                }
+                if (in.breaking)
+                {
+                    in.breaking[j] = static_cast<signed char>
+                    (
+                        law.mode(in.state[j*Dim + brokenPair])
+                    );
+                }
+                acc[1] += w*(diss + e);
+                acc[2] += 1;
+            }
+            else
+            {
+                acc[0] += w*e;
+                acc[1] += w*diss;
+            }
         }
     );
-    return sums[0];
 }
 
 
@@ -116,7 +194,7 @@ inline void jointGather
     const int* pair = d.nodePair_.data();
     const int n = d.nNodes_;
 
-    #pragma omp parallel for schedule(static)
+    #pragma omp parallel for schedule(static) if(n >= minParallelChunks*loopChunk)
     for (int i = 0; i < n; ++i)
     {
         double s[Dim] = {};

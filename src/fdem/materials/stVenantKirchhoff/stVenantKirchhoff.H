@@ -19,12 +19,19 @@ Description
     is a constant PK2 pre-stress: it rotates with the body and keeps the
     law conservative.
 
+    Pore pressure (src/fdem/poro, per material): the constants poro
+    (alpha, B K_u, p0) of the selected poroModel; the element kernel adds
+    the undrained pore term -alpha (p - p0) I, p = p0 - B K_u ln J, to the
+    stress, and the P-wave modulus (stable step) becomes the undrained one,
+    lambda + 2G + alpha B K_u = K_u + 4G/3.
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef fdem_stVenantKirchhoff_H
 #define fdem_stVenantKirchhoff_H
 
 #include "solidSettings.H"
+#include "poroModel.H"
 #include "error.H"
 
 #include <array>
@@ -52,8 +59,11 @@ struct stVenantKirchhoff
     //- Pre-stress xx yy zz xy yz xz [Pa]
     std::array<double, 6> S0{{0, 0, 0, 0, 0, 0}};
 
-    //- P-wave modulus lambda + 2G [Pa]
-    double pWaveModulus() const { return lambda + 2*G; }
+    //- Pore-pressure constants (inactive: none)
+    poroConstants poro;
+
+    //- P-wave modulus [Pa]: lambda + 2G, plus alpha B K_u undrained
+    double pWaveModulus() const { return lambda + 2*G + poro.alpha*poro.BKu; }
 
     //- From settings; throws fdem::error naming the material and entry
     static stVenantKirchhoff from
@@ -86,6 +96,11 @@ struct stVenantKirchhoff
         c.alpha = m.massDamping;
         c.rho = m.rho;
         c.S0 = m.initialStress;
+        c.poro =
+            poroModel::New(m.poroModel, m.poroCoeffs)->constants
+            (
+                m.E, m.nu, name
+            );
         return c;
     }
 };

@@ -1,0 +1,265 @@
+/*---------------------------------------------------------------------------*\
+  fdemFoam: the FDEM core (plain C++17, no OpenFOAM headers)
+
+Class
+    fdem::cohesiveJoint
+
+Description
+    Cohesive (fracture) joint of Munjiza's FDEM, as in Y-Geo / Irazu,
+    selected as "cohesive". Per matched node pair (nodal quadrature), with
+    opening delta_n = delta.n, slip vector delta_t = delta - delta_n n,
+    s = |delta_t|, joint size h = h_A + h_B (see elasticJoint):
+
+    Strength
+        tensile strength f_t;
+        shear strength (Mohr-Coulomb on the effective normal stress)
+            f_s = c + max(0, -sigma_n') tan(phi),
+            sigma_n' = sigma_n + alpha p   (tension positive),
+        sigma_n the joint's normal traction (trial value k_n delta_n/h,
+        capped at f_t in tension), alpha p the mean over the joint's two
+        elements of Biot's alpha times the pore pressure (p > 0
+        compressive): pore pressure lowers the effective compression and
+        with it the frictional part of the shear strength. The tensile
+        criterion acts on the transmitted (total) traction.
+
+    Peak openings / slips (elastic penalty up to the peak)
+        delta_np = h f_t/k_n,   delta_tp = h f_s/k_t
+
+    Softening lengths, so that the whole area under the traction-separation
+    curve (elastic part + softening) equals the fracture energy:
+        G_I  = f_t delta_np/2 + f_t Delta_n I_z,
+        G_II = f_s delta_tp/2 + f_s Delta_t I_z,
+        Delta = delta_c - delta_p,   I_z = int_0^1 z(D) dD
+    (I_z computed once numerically, Simpson 4000 intervals: Munjiza 0.38631,
+    linear 0.5). G_I below the elastic energy at the peak f_t^2 h/(2k_n)
+    throws fdem::error (checkJointSize); Delta_t >= 1e-3 delta_tp under
+    extreme confinement.
+
+    Damage (irreversible: the largest D per pair is kept)
+        D_I  = max(0, (delta_n - delta_np)/Delta_n),
+        D_II = max(0, (s - delta_tp)/Delta_t),
+        D    = max over history of sqrt(D_I^2 + D_II^2);
+    the pair is broken at D >= 1, and its joint with it (the solid marks
+    the joint broken, jointBroken(); a broken joint transmits nothing:
+    compression and residual Coulomb friction across it are the contact's,
+    src/fdem/contact, so nothing is counted twice; without a contact
+    model a broken joint's faces pass through each other).
+
+    Traction (tension positive), z = z(D):
+        sigma = (k_n/h) delta_n                      delta_n <= 0 (kept)
+        sigma = min((k_n/h) delta_n, z f_t)          delta_n > 0
+        tau   = min((k_t/h) s, z f_s) delta_t/s
+    i.e. elastic up to the (softened) strength, then on the softening
+    curve; unloading at fixed D follows the same curve back (no
+    hysteresis before breaking), so the stored energy psi(delta; D) is a
+    potential at fixed D and the dissipation is psi(delta; D_old) -
+    psi(delta; D_new) when D grows, plus all of psi when the joint breaks.
+
+    Softening curves (word 'softening'):
+        munjiza: z(D) = [1 - (a+b-1)/(a+b) exp(D (a+cb)/((a+b)(1-a-b)))]
+                        [a(1-D) + b(1-D)^c],   a = 0.63, b = 1.8, c = 6.0
+        linear:  z(D) = 1 - D
+
+    Failure mode of a broken pair, from its damage parts at breaking:
+        D_II/D < modeThreshold: tensile (1);  D_I/D < modeThreshold: shear
+        (2);  otherwise mixed (3).  Default modeThreshold 0.1.
+
+    Coefficients (cohesiveCoeffs): kn [Pa] > 0; kt [Pa] (optional, < 0 or
+    absent: kn); ft [Pa] > 0; c [Pa] > 0; phi [deg] in [0, 90) or kMu =
+    tan(phi) >= 0 (one of them, default 0); GI, GII [J/m^2] > 0; softening
+    (munjiza | linear, default munjiza); modeThreshold in (0, 0.5).
+
+SourceFiles
+    cohesiveJoint.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fdem_cohesiveJoint_H
+#define fdem_cohesiveJoint_H
+
+#include "jointLaw.H"
+
+#include <cmath>
+
+namespace fdem
+{
+
+class cohesiveJoint final
+:
+    public jointLaw
+{
+public:
+
+    //- Softening curves
+    enum class softeningCurve { munjiza, linear };
+
+private:
+
+    // Private data
+
+        //- Penalties [Pa]
+        double kn_, kt_;
+
+        //- Tensile strength, cohesion [Pa], friction coefficient tan(phi)
+        double ft_, c_, tanPhi_;
+
+        //- Fracture energies [J/m^2]
+        double GI_, GII_;
+
+        //- Softening curve and its integral I_z
+        softeningCurve curve_;
+        double Iz_;
+
+        //- Failure-mode threshold
+        double modeThreshold_;
+
+
+    // Private member functions
+
+        //- Stored energy of one component (opening x > 0 or slip) at
+        //  stiffness k/h = a and cap sc
+        static inline double capEnergy(double x, double a, double sc)
+        {
+            const double xc = sc/a;
+            return x <= xc ? 0.5*a*x*x : sc*(x - 0.5*xc);
+        }
+
+public:
+
+    //- Munjiza's constants
+    static constexpr double za = 0.63, zb = 1.8, zc = 6.0;
+
+    //- From coefficients; throws fdem::error on invalid entries
+    explicit cohesiveJoint(const modelCoeffs& c);
+
+    //- Softening curve z(D), D clipped to [0, 1]
+    static inline double z(softeningCurve curve, double D)
+    {
+        if (D <= 0) return 1;
+        if (D >= 1) return 0;
+        if (curve == softeningCurve::linear) return 1 - D;
+        const double ab = za + zb;
+        const double e =
+            std::exp(D*(za + zc*zb)/(ab*(1 - ab)));
+        const double r = 1 - D;
+        return (1 - (ab - 1)/ab*e)*(za*r + zb*std::pow(r, zc));
+    }
+
+    //- int_0^1 z dD (Simpson, 4000 intervals)
+    static double integral(softeningCurve curve);
+
+    std::string type() const override { return "cohesive"; }
+
+    double traction
+    (
+        const double delta[3],
+        const double n[3],
+        double h,
+        double alphaP,
+        jointPairState& st,
+        double t[3],
+        double& dissipated
+    ) const override
+    {
+        dissipated = 0;
+        if (st.D >= 1)
+        {
+            t[0] = t[1] = t[2] = 0;
+            return 0;
+        }
+        const double dn = delta[0]*n[0] + delta[1]*n[1] + delta[2]*n[2];
+        double dt[3];
+        for (int i = 0; i < 3; ++i) dt[i] = delta[i] - dn*n[i];
+        const double s = std::sqrt(dt[0]*dt[0] + dt[1]*dt[1] + dt[2]*dt[2]);
+        const double an = kn_/h, at = kt_/h;
+
+        // Strengths (Mohr-Coulomb on the effective normal stress)
+        const double sn = dn <= 0 ? an*dn : std::min(an*dn, ft_);
+        const double fs = c_ + std::max(0.0, -(sn + alphaP))*tanPhi_;
+
+        // Damage parts
+        const double dnp = ft_/an, dtp = fs/at;
+        const double Dn = (GI_/ft_ - 0.5*dnp)/Iz_;
+        const double Dt = std::max((GII_/fs - 0.5*dtp)/Iz_, 1e-3*dtp);
+        const double DI = std::max(0.0, (dn - dnp)/Dn);
+        const double DII = std::max(0.0, (s - dtp)/Dt);
+        const double D0 = st.D;
+        const double Dc = std::sqrt(DI*DI + DII*DII);
+        if (Dc > D0)
+        {
+            st.D = Dc;
+            st.DI = DI;
+            st.DII = DII;
+        }
+
+        // Traction on the (softened) curve
+        const double zz = z(curve_, st.D);
+        const double sig = dn <= 0 ? an*dn : std::min(an*dn, zz*ft_);
+        const double tau = std::min(at*s, zz*fs);
+        const double ts = s > 0 ? tau/s : 0;
+        for (int i = 0; i < 3; ++i) t[i] = sig*n[i] + ts*dt[i];
+
+        // Stored energy at the new damage; dissipation by damage growth
+        const double psiN =
+            dn <= 0 ? 0.5*an*dn*dn : capEnergy(dn, an, zz*ft_);
+        const double psi = psiN + capEnergy(s, at, zz*fs);
+        if (st.D > D0)
+        {
+            const double z0 = z(curve_, D0);
+            const double psi0 =
+                (dn <= 0 ? 0.5*an*dn*dn : capEnergy(dn, an, z0*ft_))
+              + capEnergy(s, at, z0*fs);
+            dissipated = psi0 - psi;
+        }
+        return psi;
+    }
+
+    double maxPenalty() const override { return kn_ > kt_ ? kn_ : kt_; }
+
+    bool canBreak() const override { return true; }
+
+    failureMode mode(const jointPairState& st) const override
+    {
+        const double D = std::sqrt(st.DI*st.DI + st.DII*st.DII);
+        if (!(D > 0)) return failureMode::intact;
+        if (st.DII < modeThreshold_*D) return failureMode::tensile;
+        if (st.DI < modeThreshold_*D) return failureMode::shear;
+        return failureMode::mixed;
+    }
+
+    void checkJointSize(double h) const override;
+
+
+    // Access
+
+        double kn() const { return kn_; }
+        double kt() const { return kt_; }
+        double ft() const { return ft_; }
+        double cohesion() const { return c_; }
+        double tanPhi() const { return tanPhi_; }
+        double GI() const { return GI_; }
+        double GII() const { return GII_; }
+        softeningCurve curve() const { return curve_; }
+        double Iz() const { return Iz_; }
+
+        //- Peak opening, critical opening delta_c = delta_p + Delta for a
+        //  joint of size h [m]
+        double peakOpening(double h) const { return h*ft_/kn_; }
+        double criticalOpening(double h) const
+        {
+            const double dp = peakOpening(h);
+            return dp + (GI_/ft_ - 0.5*dp)/Iz_;
+        }
+
+        //- Peak slip, critical slip at shear strength fs [Pa]
+        double peakSlip(double h, double fs) const { return h*fs/kt_; }
+        double criticalSlip(double h, double fs) const
+        {
+            const double dp = peakSlip(h, fs);
+            return dp + std::max((GII_/fs - 0.5*dp)/Iz_, 1e-3*dp);
+        }
+};
+
+} // End namespace fdem
+
+#endif

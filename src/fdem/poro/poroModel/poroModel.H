@@ -1,0 +1,125 @@
+/*---------------------------------------------------------------------------*\
+  fdemFoam: the FDEM core (plain C++17, no OpenFOAM headers)
+
+Class
+    fdem::poroModel
+
+Description
+    Run-time selectable pore-pressure model of a material: "none" (dry /
+    drained: no pore pressure) or "biotUndrained" (Biot, undrained, the
+    report's eqs. (6)-(10)). A model turns its coefficients and the
+    material's drained E, nu into the constants the element kernel uses
+    (poroConstants): the pore pressure follows the volume change J = det F,
+        p = p0 - B K_u ln J,
+    and the total stress is the effective (drained elastic) stress minus
+    alpha (p - p0) I (Kirchhoff; Cauchy divided by J). Sign convention:
+    stress tension positive, p > 0 compressive, so compression (J < 1)
+    raises p.
+
+    Selection: poroModel::New(type, coeffs); an unknown type throws
+    fdem::error listing the registered ones.
+
+SourceFiles
+    poroModel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fdem_poroModel_H
+#define fdem_poroModel_H
+
+#include "modelCoeffs.H"
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+
+namespace fdem
+{
+
+//- Constants of the pore-pressure part of a material
+struct poroConstants
+{
+    //- Biot's coefficient alpha [-] (0: no pore pressure)
+    double alpha = 0;
+
+    //- B K_u [Pa]: p = p0 - B K_u ln J
+    double BKu = 0;
+
+    //- Initial (back) pore pressure p0 [Pa], positive compressive
+    double p0 = 0;
+
+    //- Skempton's B, undrained Poisson's ratio, undrained bulk modulus
+    //  K_u [Pa] and Biot modulus M [Pa] (K_u = K + alpha^2 M), for output
+    double B = 0;
+    double nuU = 0;
+    double Ku = 0;
+    double M = 0;
+
+    //- Whether the material has pore pressure
+    bool active() const { return BKu > 0; }
+};
+
+
+class poroModel
+{
+public:
+
+    //- Constructor function of a model, by coefficients
+    using constructor =
+        std::function<std::unique_ptr<poroModel>(const modelCoeffs&)>;
+
+    //- Registered models by name
+    static std::map<std::string, constructor>& registry();
+
+    //- Registers a model on construction (one static object per model)
+    struct addToRegistry
+    {
+        addToRegistry(const std::string& name, constructor c)
+        {
+            registry()[name] = std::move(c);
+        }
+    };
+
+    //- Select by name; throws fdem::error naming the allowed types
+    static std::unique_ptr<poroModel> New
+    (
+        const std::string& type,
+        const modelCoeffs& coeffs
+    );
+
+    virtual ~poroModel() = default;
+
+    //- Name of the model
+    virtual std::string type() const = 0;
+
+    //- Constants for a material of drained E [Pa], nu; throws fdem::error
+    //  naming the material and entry on inadmissible values
+    virtual poroConstants constants
+    (
+        double E,
+        double nu,
+        const std::string& material
+    ) const = 0;
+};
+
+
+//- "none": no pore pressure
+class noPoro final
+:
+    public poroModel
+{
+public:
+
+    std::string type() const override { return "none"; }
+
+    poroConstants constants(double, double, const std::string&)
+        const override
+    {
+        return poroConstants();
+    }
+};
+
+} // End namespace fdem
+
+#endif

@@ -1,0 +1,135 @@
+/*---------------------------------------------------------------------------*\
+  fdemFoam: unit tests of the FDEM fracture and pore-pressure settings
+
+Description
+    Run-time selection and input checking: unknown joint law / poro model
+    types list the allowed ones; invalid coefficients name the entry; the
+    default class is used for both joint classes; the undrained P-wave
+    modulus enters the stable step.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fractureTestTools.H"
+#include "jointLaw.H"
+#include "poroModel.H"
+
+#include <gtest/gtest.h>
+
+using namespace fdemTest;
+
+namespace
+{
+
+std::string errorOf(const std::function<void()>& f)
+{
+    try { f(); }
+    catch (const fdem::error& e) { return e.what(); }
+    return "";
+}
+
+fdem::solidSettings baseSettings()
+{
+    fdem::solidSettings set;
+    set.materials["solid"] = material(gildehaus::E, gildehaus::nu, gildehaus::rho);
+    set.joints = cohesiveGildehaus(10*gildehaus::E);
+    return set;
+}
+
+} // End anonymous namespace
+
+
+TEST(fractureSettings, selectionAndErrors)
+{
+    fdem::modelCoeffs c("xCoeffs");
+    const std::string e1 = errorOf([&]() { fdem::jointLaw::New("plastic", c); });
+    EXPECT_NE(e1.find("cohesive"), std::string::npos) << e1;
+    EXPECT_NE(e1.find("elastic"), std::string::npos) << e1;
+    const std::string e2 = errorOf([&]() { fdem::poroModel::New("biot", c); });
+    EXPECT_NE(e2.find("biotUndrained"), std::string::npos) << e2;
+    EXPECT_NE(e2.find("none"), std::string::npos) << e2;
+
+    const fdem::conformingMesh m = fdem::rectangleMesh(0.01, 0.01, 4, 4);
+    fdem::solidSettings set = baseSettings();
+    set.joints.coeffs.set("ft", -1);
+    const std::string e3 = errorOf([&]() { fdem::solid s(m, set); });
+    EXPECT_NE(e3.find("'ft'"), std::string::npos) << e3;
+
+    set = baseSettings();
+    set.joints.coeffs.set("kMu", 0.4);
+    const std::string e4 = errorOf([&]() { fdem::solid s(m, set); });
+    EXPECT_NE(e4.find("'kMu'"), std::string::npos) << e4;
+
+    set = baseSettings();
+    set.joints.coeffs.setWord("softening", "exponential");
+    const std::string e5 = errorOf([&]() { fdem::solid s(m, set); });
+    EXPECT_NE(e5.find("munjiza linear"), std::string::npos) << e5;
+
+    set = baseSettings();
+    set.jointClasses["grain"] = set.joints;
+    const std::string e6 = errorOf([&]() { fdem::solid s(m, set); });
+    EXPECT_NE(e6.find("intraGrain interGrain"), std::string::npos) << e6;
+
+    // nu = 0.35: default nu_u = nu/0.6 > 0.5
+    set = baseSettings();
+    set.materials["solid"].nu = 0.35;
+    set.materials["solid"].poroModel = "biotUndrained";
+    set.materials["solid"].poroCoeffs.set("B", 0.9);
+    const std::string e7 = errorOf([&]() { fdem::solid s(m, set); });
+    EXPECT_NE(e7.find("'nuU'"), std::string::npos) << e7;
+
+    // B too small: alpha > 1
+    set = baseSettings();
+    set.materials["solid"].poroModel = "biotUndrained";
+    set.materials["solid"].poroCoeffs.set("B", 0.5);
+    const std::string e8 = errorOf([&]() { fdem::solid s(m, set); });
+    EXPECT_NE(e8.find("alpha"), std::string::npos) << e8;
+
+    // G_I below the elastic energy at the peak
+    set = baseSettings();
+    set.joints.kn = 1e6;
+    const std::string e9 = errorOf([&]() { fdem::solid s(m, set); });
+    EXPECT_NE(e9.find("GI"), std::string::npos) << e9;
+    std::printf("  messages:\n    %s\n    %s\n    %s\n    %s\n", e1.c_str(), e2.c_str(),
+        e7.c_str(), e8.c_str());
+}
+
+
+TEST(fractureSettings, classesAndStableStep)
+{
+    // Two groups: inter-grain joints along x = 0.005
+    fdem::conformingMesh m = fdem::rectangleMesh(0.01, 0.01, 4, 4);
+    for (int c = 0; c < m.nCells(); ++c)
+    {
+        double cx = 0;
+        for (int k = 0; k < 3; ++k) cx += m.x[m.cells[c][k]]/3;
+        m.cellGroup[c] = cx < 0.005 ? 1 : 2;
+    }
+    m.groupNames.erase({2, 1});
+    fdem::solidSettings set = baseSettings();
+    set.materials["1"] = set.materials["solid"];
+    set.materials["2"] = set.materials["solid"];
+    set.materials.erase("solid");
+    fdem::solid s(m, set);
+    EXPECT_EQ(s.nInterGrainJoints(), 4);
+    EXPECT_EQ(s.jointState(0), fdem::jointStatus::intact);
+
+    // Undrained P-wave modulus in the stable step
+    const double dt0 = s.stableTimeStep();
+    for (auto& mm : set.materials)
+    {
+        mm.second.poroModel = "biotUndrained";
+        mm.second.poroCoeffs.set("B", 0.9);
+    }
+    set.joints.kn = 1e3;           // elastic-free: joints negligible
+    set.joints.model = "elastic";
+    fdem::solid sp(m, set);
+    set.materials["1"].poroModel = "none";
+    set.materials["2"].poroModel = "none";
+    fdem::solid sd(m, set);
+    const double nu = gildehaus::nu, nuU = nu/0.6, G = gildehaus::E/(2*(1 + nu));
+    const double Md = 2*G*(1 - nu)/(1 - 2*nu), Mu = 2*G*(1 - nuU)/(1 - 2*nuU);
+    const double ratio = sd.stableTimeStep()/sp.stableTimeStep();
+    std::printf("  stable step drained/undrained %.5f vs sqrt(M_u/M) = %.5f (dt cohesive %.3e s)\n",
+        ratio, std::sqrt(Mu/Md), dt0);
+    EXPECT_NEAR(ratio, std::sqrt(Mu/Md), 1e-3);
+}

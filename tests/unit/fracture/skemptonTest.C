@@ -1,0 +1,91 @@
+/*---------------------------------------------------------------------------*\
+  fdemFoam: unit tests of the FDEM pore-pressure model
+
+Description
+    Skempton's undrained response, 3D: a box of 3 x 3 x 3 hexahedra (162
+    tetrahedra, elastic joints k_n = 100 E), Gildehaus sandstone (E, nu)
+    with biotUndrained, B = 0.9, nu_u = nu/0.6 (default), p0 = 0.1 MPa,
+    loaded by a pressure P = 10 MPa on all six faces (ramped), relaxed
+    with mass damping. Checked per element (mean and worst):
+      - dp = p - p0 = B P = -B d sigma_mean (Skempton), within 1 %;
+      - the total mean stress equals -P within 1 % (equilibrium);
+      - the undrained bulk modulus sigma_mean/ln J = K_u =
+        2G(1 + nu_u)/(3(1 - 2nu_u)) = K + alpha^2 M, within 1 %.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fractureTestTools.H"
+
+#include <gtest/gtest.h>
+
+using namespace fdemTest;
+
+TEST(skempton, undrainedHydrostatic3D)
+{
+    const double E = gildehaus::E, nu = gildehaus::nu, rho = gildehaus::rho;
+    const double B = 0.9, p0 = 0.1e6, P = 10e6, Lb = 0.01;
+    fdem::solidSettings set;
+    const double cP = std::sqrt(E/rho);
+    fdem::materialSettings m = material(E, nu, rho, 0, 3*cP/Lb);
+    m.poroModel = "biotUndrained";
+    m.poroCoeffs.set("B", B);
+    m.poroCoeffs.set("p0", p0);
+    set.materials["solid"] = m;
+    set.joints.kn = 100*E;
+    const double tRamp = 20*Lb/cP;
+    for (const char* g : {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"})
+    {
+        set.boundaryConditions.push_back({g, fdem::bcType::pressure, {true, true, true}, {P, 0, 0}, tRamp});
+    }
+    fdem::solid s(fdem::boxMesh(Lb, Lb, Lb, 3, 3, 3), set);
+    ASSERT_TRUE(s.poroActive());
+
+    const double dt = s.stableTimeStep();
+    const long n = long(8*tRamp/dt);
+    for (long i = 0; i < n; ++i) s.step(dt);
+
+    fdem::stressField sf;
+    s.elementStress(sf);
+    std::vector<double> p;
+    s.elementPorePressure(p);
+
+    const double G = E/(2*(1 + nu)), nuU = nu/0.6;
+    const double Ku = 2*G*(1 + nuU)/(3*(1 - 2*nuU));
+    double worstSk = 0, worstSm = 0, worstK = 0, meanSk = 0;
+    for (int e = 0; e < s.nElements(); ++e)
+    {
+        const double sm = (sf.sigma[0][e] + sf.sigma[1][e] + sf.sigma[2][e])/3;
+        const double sk = (p[e] - p0)/(-B*sm);
+        // ln J from the current and reference volumes
+        double Xr[4][3], Xc[4][3];
+        for (int k = 0; k < 4; ++k)
+        {
+            const int nd = s.elementNode(e, k);
+            Xr[k][0] = s.X0()[nd]; Xr[k][1] = s.Y0()[nd]; Xr[k][2] = s.Z0()[nd];
+            Xc[k][0] = s.x()[nd]; Xc[k][1] = s.y()[nd]; Xc[k][2] = s.z()[nd];
+        }
+        auto vol = [](const double X[4][3])
+        {
+            double u[3], v[3], w[3];
+            for (int c = 0; c < 3; ++c)
+            {
+                u[c] = X[1][c] - X[0][c]; v[c] = X[2][c] - X[0][c]; w[c] = X[3][c] - X[0][c];
+            }
+            return u[0]*(v[1]*w[2] - v[2]*w[1]) - u[1]*(v[0]*w[2] - v[2]*w[0])
+                 + u[2]*(v[0]*w[1] - v[1]*w[0]);
+        };
+        const double lnJ = std::log(vol(Xc)/vol(Xr));
+        const double K = sm/lnJ;
+        worstSk = std::max(worstSk, std::abs(sk - 1));
+        worstSm = std::max(worstSm, std::abs(sm/(-P) - 1));
+        worstK = std::max(worstK, std::abs(K/Ku - 1));
+        meanSk += sk/s.nElements();
+    }
+    std::printf("  Skempton 3D: dp/(-B dsigma_m) mean %.6f, worst |dev| %.2e (tol 1 %%); "
+        "sigma_m/(-P) worst |dev| %.2e; K_eff/K_u worst |dev| %.2e (K_u = %.4e Pa); "
+        "dp/(B P) element 0 = %.6f\n",
+        meanSk, worstSk, worstSm, worstK, Ku, (p[0] - p0)/(B*P));
+    EXPECT_LT(worstSk, 0.01);
+    EXPECT_LT(worstSm, 0.01);
+    EXPECT_LT(worstK, 0.01);
+}
