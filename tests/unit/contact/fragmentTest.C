@@ -66,7 +66,10 @@ TEST(fragments, rowOfBrokenJointsSplitsInTwo)
         }
         std::printf("  active elements %d -> %d, contact pairs across the "
             "crack %d\n", before, int(c.activeElements().size()), across);
-        EXPECT_EQ(int(c.activeElements().size()), before + 16);
+        // Intact: one body, nothing active; split in two: every element
+        // with a free face (32 on the outer surface, 16 on the crack)
+        EXPECT_EQ(before, 0);
+        EXPECT_EQ(int(c.activeElements().size()), 48);
         EXPECT_GE(across, 16);
     }
 }

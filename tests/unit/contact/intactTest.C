@@ -63,7 +63,7 @@ void intact(const fdem::conformingMesh& m, const std::string& lo, const std::str
     std::printf("  %dD: %d of %d elements active, %zu contact pairs, max "
         "touching %ld; %zu of %zu values differ from contact none (tol 0)\n",
         m.dim, nA, m.nCells(), pA, tA, differ, a.size());
-    EXPECT_GT(nA, 0);
+    EXPECT_EQ(nA, 0);
     EXPECT_EQ(tA, 0);
     EXPECT_EQ(differ, 0u);
 }

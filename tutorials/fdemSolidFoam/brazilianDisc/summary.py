@@ -61,3 +61,33 @@ sxx = sum(stress[i][0] for i in near) / len(near)
 hondros = 2 * P[-1] / (math.pi * D * t)
 print(f'centre sigma_xx      {sxx/1e6:.4g} MPa over {len(near)} elements within 0.1 D; '
       f'Hondros 2P/(pi D t) = {hondros/1e6:.4g} MPa; ratio {sxx/hondros:.4f}')
+
+# Cracks: where they start and whether they follow the loaded diameter (y)
+cfiles = glob.glob(os.path.join(case, 'VTK/fdemSolidCracks/*.vtu'))
+if cfiles:
+    last = max(cfiles, key=lambda f: int(f.rsplit('_', 1)[1].split('.')[0]))
+    r = vtk.vtkXMLUnstructuredGridReader()
+    r.SetFileName(last)
+    r.Update()
+    g = r.GetOutput()
+    n = g.GetNumberOfCells()
+    if n == 0:
+        print('cracks               none')
+    else:
+        mode = vtk_to_numpy(g.GetCellData().GetArray('mode'))
+        when = vtk_to_numpy(g.GetCellData().GetArray('time'))
+        cc = vtk.vtkCellCenters()
+        cc.SetInputData(g)
+        cc.Update()
+        xyz = vtk_to_numpy(cc.GetOutput().GetPoints().GetData())
+        order = sorted(range(n), key=lambda i: when[i])
+        R = D / 2
+        first = order[:max(1, n // 10)]
+        print(f'cracks               {n}: {sum(mode == 1)} tensile, {sum(mode == 2)} shear, '
+              f'{sum(mode == 3)} mixed ({100*sum(mode == 3)/n:.0f} % mixed)')
+        i0 = order[0]
+        print(f'first crack          at (x, y)/R = ({xyz[i0][0]/R:.2f}, {xyz[i0][1]/R:.2f}), t = {when[i0]:.4g} s')
+        central = sum(1 for i in first if abs(xyz[i][1]) < R / 3 and abs(xyz[i][0]) < R / 3)
+        print(f'first 10 % of cracks {central} of {len(first)} in the central third (|x|, |y| < R/3)')
+        band = sum(1 for i in range(n) if abs(xyz[i][0]) < 0.2 * R)
+        print(f'along the diameter   {band} of {n} cracks within |x| < 0.2 R of the loaded diameter')

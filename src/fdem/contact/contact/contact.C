@@ -98,6 +98,42 @@ void fdem::contact::updateTopology(const std::vector<char>& jointBroken)
         for (int f = 0; f < nv; ++f) active[e] |= freeFace[size_t(e)*nv + f];
     }
 
+    // One body (a single component over the intact joints) cannot touch
+    // itself through its outer surface: then only the faces of broken
+    // joints take part, and an intact body has no active element at all,
+    // so it pays nothing for contact. Several bodies: every free face.
+    {
+        std::vector<int> comp(nE);
+        std::iota(comp.begin(), comp.end(), 0);
+        auto find = [&](int i)
+        {
+            while (comp[i] != i) i = comp[i] = comp[comp[i]];
+            return i;
+        };
+        int nComponents = nE;
+        std::vector<char> crackFace(nE, 0);
+        for (int j = 0; j < d.nJoints_; ++j)
+        {
+            const int* jn = &d.jointNodes_[size_t(j)*2*dim_];
+            const int eA = jn[0]/nv, eB = jn[1]/nv;
+            if (!jointBroken.empty() && jointBroken[j])
+            {
+                crackFace[eA] = crackFace[eB] = 1;
+                continue;
+            }
+            const int a = find(eA), b = find(eB);
+            if (a != b)
+            {
+                comp[std::max(a, b)] = std::min(a, b);
+                --nComponents;
+            }
+        }
+        if (nComponents == 1)
+        {
+            active = crackFace;
+        }
+    }
+
     // Mesh point -> elements (its star)
     int nPoints = 0;
     for (const int p : d.nodePoint_) nPoints = std::max(nPoints, p + 1);
