@@ -116,6 +116,9 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
                         std::string(err.what()).substr(6)));
                 }
                 classKc_[k] = js.kc;
+                const double kn = c.get("kn"), kt = c.get("kt");
+                classInvKn_[k] = kn > 0 ? 1/kn : 0;
+                classInvKt_[k] = kt > 0 ? 1/kt : classInvKn_[k];
             }
         }
 
@@ -144,6 +147,32 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
         jointBreaking_.assign(d.nJoints_, -1);
         jointMode_.assign(d.nJoints_, -1);
         jointBreakTime_.assign(d.nJoints_, -1.0);
+    }
+
+    // In-situ stress carried by the joints, so that initialStress with
+    // matching boundary loads is an equilibrium state
+    {
+        bool any = false;
+        for (const stVenantKirchhoff& m : materials_)
+        {
+            for (const double s : m.S0) any = any || s != 0;
+        }
+        const int nv = dim_ + 1;
+        if (any && d.nJoints_ > 0)
+        {
+            jointS0_.assign(size_t(d.nJoints_)*6, 0.0);
+            for (int j = 0; j < d.nJoints_; ++j)
+            {
+                const int eA = d.jointNodes_[size_t(j)*2*dim_]/nv;
+                const int eB = d.jointNodes_[size_t(j)*2*dim_ + 1]/nv;
+                const auto& sA = materials_[elementMaterial_[eA]].S0;
+                const auto& sB = materials_[elementMaterial_[eB]].S0;
+                for (int c = 0; c < 6; ++c)
+                {
+                    jointS0_[size_t(j)*6 + c] = 0.5*(sA[c] + sB[c]);
+                }
+            }
+        }
     }
 
     // Pore pressure
@@ -318,6 +347,15 @@ std::array<double, 3> fdem::solid::computeForces()
         in.jointClass = jointClass_.data();
         in.broken = jointBroken_.data();
         in.elementAlphaP = poroActive_ ? elementAlphaP_.data() : nullptr;
+        if (!jointS0_.empty())
+        {
+            in.jointS0 = jointS0_.data();
+            for (int k = 0; k < 2; ++k)
+            {
+                in.invKn[k] = classInvKn_[k];
+                in.invKt[k] = classInvKt_[k];
+            }
+        }
         if (!jointPairState_.empty())
         {
             in.state = jointPairState_.data();

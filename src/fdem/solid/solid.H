@@ -399,6 +399,13 @@ private:
         std::vector<unsigned char> jointClass_;
         std::array<double, 2> classKc_{{-1, -1}};
 
+        //- In-situ stress carried by the joints (6 per joint, the mean of
+        //  the two elements' initial stress; empty when all are zero) and
+        //  1/kn, 1/kt per class (see jointKernelData::jointS0)
+        std::vector<double> jointS0_;
+        std::array<double, 2> classInvKn_{{0, 0}};
+        std::array<double, 2> classInvKt_{{0, 0}};
+
         //- Per-pair history (laws that can break; else empty)
         std::vector<jointPairState> jointPairState_;
 

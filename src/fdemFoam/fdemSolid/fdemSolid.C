@@ -148,7 +148,10 @@ Foam::functionObjects::fdemSolid::fdemSolid
     log_(true),
     nSubSteps_(0),
     clock_(),
-    startTime_(runTime.startTime().value())
+    startTime_(runTime.startTime().value()),
+    solidWall_(0),
+    mappingWall_(0),
+    forcesWall_(0)
 {
     read(dict);
 }
@@ -200,6 +203,37 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
     );
     vtk_->write(*solid_, time_.value());
     writeFileHeaders();
+
+    // Coupled when the application has a fluid mesh (ibPimpleFoam)
+    if (time_.foundObject<fvMesh>(polyMesh::defaultRegion))
+    {
+        const fvMesh& mesh =
+            time_.lookupObject<fvMesh>(polyMesh::defaultRegion);
+        coupling_.reset(new fluidCoupling(mesh, dict));
+        coupling_->mapSolid(*solid_, true);
+        const auto& m = coupling_->lastMap();
+        Info<< type() << ' ' << name() << ": coupled to the fluid mesh ("
+            << mesh.nCells() << " cells); solid volume " << m.solidVolume
+            << " mapped with relative error " << m.relativeError() << nl
+            << endl;
+        if (writeToFile())
+        {
+            couplingFile_ = createFile("coupling");
+            OFstream& c = couplingFile_();
+            writeHeader(c, "Fluid-solid coupling (force: fluid on solid)");
+            writeCommented(c, "Time");
+            for
+            (
+                const char* col :
+                {"nWetted", "Fx", "Fy", "Fz", "solidVolume", "mappedVolume",
+                 "mappingError"}
+            )
+            {
+                writeTabbed(c, col);
+            }
+            c << endl;
+        }
+    }
     return true;
 }
 
@@ -209,11 +243,18 @@ bool Foam::functionObjects::fdemSolid::execute()
     const scalar target = time_.value() - startTime_;
     const scalar deltaT = target - solid_->time();
     int nSub = 0;
+    clockTime timer;
+    if (coupling_)
+    {
+        coupling_->applyFluidForces(*solid_);
+        forcesWall_ += timer.timeIncrement();
+    }
     if (deltaT > 0)
     {
         try
         {
             nSub = solid_->advance(deltaT);
+            solidWall_ += timer.timeIncrement();
         }
         catch (const std::exception& e)
         {
@@ -224,6 +265,22 @@ bool Foam::functionObjects::fdemSolid::execute()
     }
     nSubSteps_ += nSub;
     updateFragments();
+    if (coupling_)
+    {
+        timer.timeIncrement();
+        coupling_->mapSolid(*solid_);
+        mappingWall_ += timer.timeIncrement();
+        if (couplingFile_.valid())
+        {
+            const auto& m = coupling_->lastMap();
+            const vector& F = coupling_->fluidForce();
+            OFstream& c = couplingFile_();
+            writeCurrentTime(c);
+            c   << tab << coupling_->nWetted() << tab << F.x() << tab << F.y()
+                << tab << F.z() << tab << m.solidVolume << tab
+                << m.mappedVolume << tab << m.relativeError() << endl;
+        }
+    }
 
     if (log_)
     {
@@ -255,6 +312,38 @@ bool Foam::functionObjects::fdemSolid::write()
     {
         Info<< type() << ' ' << name() << ": wrote " << file.name() << endl;
     }
+    return true;
+}
+
+
+bool Foam::functionObjects::fdemSolid::end()
+{
+    const scalar wall = clock_.elapsedTime();
+    Info<< type() << ' ' << name() << ": " << nSubSteps_ << " solid steps, "
+        << solid_->nTensile() << " tensile, " << solid_->nShear() << " shear, "
+        << solid_->nMixed() << " mixed cracks, " << nFragments_
+        << " fragments, detached " << detachedVolume_ << nl
+        << "    wall time " << wall << " s: solid " << solidWall_;
+    if (coupling_)
+    {
+        Info<< ", fluid forces " << forcesWall_ << ", mapping " << mappingWall_
+            << ", fluid and the rest "
+            << wall - solidWall_ - forcesWall_ - mappingWall_;
+    }
+    Info<< " s" << nl;
+    if (wall > 0)
+    {
+        Info<< "    shares: solid " << 100*solidWall_/wall << " %";
+        if (coupling_)
+        {
+            Info<< ", fluid forces " << 100*forcesWall_/wall << " %, mapping "
+                << 100*mappingWall_/wall << " %, fluid and the rest "
+                << 100*(1 - (solidWall_ + forcesWall_ + mappingWall_)/wall)
+                << " %";
+        }
+        Info<< nl;
+    }
+    Info<< endl;
     return true;
 }
 

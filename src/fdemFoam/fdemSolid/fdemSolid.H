@@ -13,8 +13,10 @@ Description
     that file), and after each time step of the application advances it,
     sub-cycling with its own stable step, to the application's time.
     The same object runs the solid-only scenes (fdemSolidFoam, which has
-    no fluid mesh) and, later, the coupled ones (ibPimpleFoam): one code
-    path for the solid.
+    no fluid mesh) and the coupled ones (ibPimpleFoam): one code path for
+    the solid. With a fluid mesh (ibPimpleFoam) each step first applies the
+    fluid traction to the solid's wetted faces, then advances the solid,
+    then maps alphaSolid and Usolid onto the fluid (Foam::fluidCoupling).
 
     Output:
       - postProcessing/<name>/<startTime>/energy.dat: time, kinetic,
@@ -29,6 +31,9 @@ Description
         fragments, volume detached from the main body [m^3; m^2 in 2D]
         (see fdem::fragmentFinder: minus the fragments anchored by fixed
         groups, or minus the largest when nothing is fixed);
+      - postProcessing/<name>/<startTime>/coupling.dat (coupled runs):
+        time, wetted faces, fluid force on the solid (3) [N; N/m in 2D],
+        solid volume, mapped volume, relative mapping error;
       - VTK/<name>/<name>_N.vtu, listed in VTK/<name>.pvd, at the write times of this
         function object (see Foam::solidVtkOutput for the fields).
     Progress is logged every step: time, solid sub-steps and step size,
@@ -63,6 +68,10 @@ Usage
         writeInterval| interval of writeControl             | no       | 1
         log          | progress to standard output          | no       | yes
         writeToFile  | write the .dat files                 | no       | yes
+        rhoFluid     | fluid density [kg/m^3] (coupled)     | no       | 1000
+        backPressure | added to the fluid pressure on the solid [Pa] (coupled) | no | 0
+        fluidForces  | fluid traction on the solid (coupled) | no      | yes
+        mapping      | solid -> fluid mapping (coupled), see solidToFluidMapping | no | { model sampling; }
     \endtable
 
 See also
@@ -86,6 +95,7 @@ SourceFiles
 
 #include "fdemProperties.H"
 #include "solidVtkOutput.H"
+#include "fluidCoupling.H"
 #include "solid.H"
 
 #include <memory>
@@ -117,6 +127,10 @@ class fdemSolid
         //- VTK output
         std::unique_ptr<solidVtkOutput> vtk_;
 
+        //- The coupling with the fluid (none in fdemSolidFoam)
+        std::unique_ptr<fluidCoupling> coupling_;
+        autoPtr<OFstream> couplingFile_;
+
         //- The .dat files
         autoPtr<OFstream> energyFile_;
         autoPtr<OFstream> loadsFile_;
@@ -138,6 +152,12 @@ class fdemSolid
         //- Wall clock at the start, and the start time, for the ETA
         clockTime clock_;
         scalar startTime_;
+
+        //- Wall time spent in the solid, the mapping and the fluid forces
+        //  [s], for the cost shares reported at the end
+        scalar solidWall_;
+        scalar mappingWall_;
+        scalar forcesWall_;
 
 
     // Private Member Functions
@@ -192,6 +212,9 @@ public:
 
         //- Write the solid (VTK)
         virtual bool write();
+
+        //- Report the cost shares at the end of the run
+        virtual bool end();
 };
 
 

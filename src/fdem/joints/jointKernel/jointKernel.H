@@ -48,6 +48,17 @@ struct jointKernelData
     //- Output per joint: failure mode (1, 2, 3) if the joint broke in
     //  this evaluation, else left as it is (laws that can break)
     signed char* breaking = nullptr;
+
+    //- In-situ stress carried by each joint (6 per joint: xx yy zz xy yz
+    //  xz, the mean of its two elements' initial stress); nullptr: none.
+    //  The joint then carries the traction t0 = S0 n at zero opening: its
+    //  law sees the opening plus the offset h (t0_n n/kn + t0_t/kt), and
+    //  the stored energy is counted from that pre-stressed state, so a
+    //  body with initialStress and matching boundary loads starts in
+    //  equilibrium. invKn, invKt: 1/kn, 1/kt per joint class [1/Pa].
+    const double* jointS0 = nullptr;
+    double invKn[2] = {0, 0};
+    double invKt[2] = {0, 0};
 };
 
 
@@ -137,6 +148,31 @@ inline std::array<double, 3> jointPairForces
             const double w = d.jointArea_[j]/Dim;
             const double h = d.jointSize_[j];
             double e = 0, diss = 0;
+            if (in.jointS0)
+            {
+                // Pre-stress offset of the opening (current normal)
+                const double* S = in.jointS0 + size_t(j)*6;
+                const double t0[3] =
+                {
+                    S[0]*n[0] + S[3]*n[1] + S[5]*n[2],
+                    S[3]*n[0] + S[1]*n[1] + S[4]*n[2],
+                    S[5]*n[0] + S[4]*n[1] + S[2]*n[2]
+                };
+                const double t0n = t0[0]*n[0] + t0[1]*n[1] + t0[2]*n[2];
+                const int k = in.jointClass ? in.jointClass[j] : 0;
+                double e0 = t0n*t0n*in.invKn[k];
+                for (int c = 0; c < Dim; ++c)
+                {
+                    const double tt = t0[c] - t0n*n[c];
+                    const double off =
+                        h*(t0n*n[c]*in.invKn[k] + tt*in.invKt[k]);
+                    for (int p = 0; p < Dim; ++p) delta[p][c] += off;
+                    e0 += tt*tt*in.invKt[k];
+                }
+                // Energy from the pre-stressed state: minus the stored
+                // energy at zero opening (elastic part), per pair
+                e -= Dim*0.5*h*e0;
+            }
             int brokenPair = -1;
             jointPairState dummy;
             for (int p = 0; p < Dim; ++p)

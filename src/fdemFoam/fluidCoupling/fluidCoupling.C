@@ -1,0 +1,267 @@
+/*---------------------------------------------------------------------------*\
+  fdemFoam: the OpenFOAM side
+\*---------------------------------------------------------------------------*/
+
+#include "fluidCoupling.H"
+#include "fvcGrad.H"
+#include "fdemProperties.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::fluidCoupling::fluidCoupling(const fvMesh& mesh, const dictionary& dict)
+:
+    mesh_(mesh),
+    rhoFluid_(fdemProperties::getAboveOrDefault(dict, "rhoFluid", 1000, 0)),
+    backPressure_(dict.getOrDefault<scalar>("backPressure", 0)),
+    fluidForces_(dict.getOrDefault<Switch>("fluidForces", true)),
+    pName_(dict.getOrDefault<word>("p", "p")),
+    UName_(dict.getOrDefault<word>("U", "U")),
+    mapping_(),
+    lastMap_(),
+    mapInterval_(dict.getOrDefault<label>("mapInterval", 1)),
+    callsSinceMap_(0),
+    nCracksAtMap_(0),
+    nWetted_(0),
+    fluidForce_(Zero)
+{
+    dictionary mappingDict;
+    mappingDict.add("model", word("sampling"));
+    if (dict.found("mapping"))
+    {
+        mappingDict = dict.subDict("mapping");
+    }
+    mapping_ = solidToFluidMapping::New(mesh_, mappingDict);
+
+    if (mapInterval_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'mapInterval' = " << mapInterval_ << " in "
+            << dict.name() << ": allowed an integer >= 1"
+            << exit(FatalIOError);
+    }
+
+    for (const word& name : {word("alphaSolid"), word("Usolid")})
+    {
+        if (!mesh_.foundObject<regIOobject>(name))
+        {
+            FatalIOErrorInFunction(dict)
+                << "the fluid mesh has no field '" << name << "' for "
+                << dict.name() << ": allowed only in a solver with an"
+                << " immersed body (ibPimpleFoam)" << exit(FatalIOError);
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::fluidCoupling::addFaceForce
+(
+    fdem::solid& solid,
+    const int* nodes,
+    const vector& S,
+    const volScalarField& p,
+    const volTensorField& gradU,
+    const volScalarField& alpha,
+    const scalar nu,
+    label& cellHint
+)
+{
+    const int dim = solid.dim();
+    const scalar A = mag(S);
+    if (A < VSMALL)
+    {
+        return;
+    }
+    const vector n = S/A;
+
+    point c(Zero);
+    for (int k = 0; k < dim; ++k)
+    {
+        c += point(solid.x()[nodes[k]], solid.y()[nodes[k]], solid.z()[nodes[k]]);
+    }
+    c /= dim;
+
+    // The solid's z is 0 in 2D: sample on the fluid mesh's mid-plane
+    if (dim == 2)
+    {
+        c.z() = 0.5*(mesh_.bounds().min().z() + mesh_.bounds().max().z());
+    }
+
+    // Half a fluid cell outside the face: the fluid side of the interface
+    label cell = (cellHint >= 0 && mesh_.pointInCell(c, cellHint))
+        ? cellHint : mesh_.findCell(c);
+    if (cell < 0)
+    {
+        return;
+    }
+    const scalar h =
+        dim == 2
+      ? Foam::sqrt(mesh_.V()[cell]/(mesh_.bounds().span().z()))
+      : Foam::cbrt(mesh_.V()[cell]);
+    const point sample = c + 0.5*h*n;
+    label sampleCell = mesh_.findCell(sample);
+    cellHint = cell;
+    if (sampleCell < 0 || alpha[sampleCell] >= 0.5)
+    {
+        return;
+    }
+
+    const scalar pAbs = rhoFluid_*p[sampleCell] + backPressure_;
+    const tensor& G = gradU[sampleCell];
+    vector t = -pAbs*n + rhoFluid_*nu*((G + G.T()) & n);
+    if (dim == 2)
+    {
+        t.z() = 0;
+    }
+    const vector F = t*A;
+    fluidForce_ += F;
+    ++nWetted_;
+
+    for (int k = 0; k < dim; ++k)
+    {
+        solid.externalForceX()[nodes[k]] += F.x()/dim;
+        solid.externalForceY()[nodes[k]] += F.y()/dim;
+        solid.externalForceZ()[nodes[k]] += F.z()/dim;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::fluidCoupling::applyFluidForces(fdem::solid& solid)
+{
+    solid.clearExternalForces();
+    nWetted_ = 0;
+    fluidForce_ = Zero;
+    if (!fluidForces_)
+    {
+        return;
+    }
+
+    const volScalarField& p = mesh_.lookupObject<volScalarField>(pName_);
+    const volVectorField& U = mesh_.lookupObject<volVectorField>(UName_);
+    const volScalarField& alpha = mesh_.lookupObject<volScalarField>("alphaSolid");
+    const volTensorField gradU(fvc::grad(U));
+
+    // Laminar viscosity: the viscous traction is a small part of the load
+    // of a jet, the pressure the main one
+    scalar nu = 0;
+    if (mesh_.foundObject<IOdictionary>("transportProperties"))
+    {
+        const IOdictionary& tp =
+            mesh_.lookupObject<IOdictionary>("transportProperties");
+        if (tp.found("nu"))
+        {
+            nu = dimensionedScalar("nu", dimViscosity, tp).value();
+        }
+    }
+
+    const int dim = solid.dim();
+    label hint = -1;
+
+    // Outer surface
+    const std::vector<std::array<int, 3>>& facets = solid.boundaryFacetNodes();
+    for (int i = 0; i < int(facets.size()); ++i)
+    {
+        const std::array<double, 3> S = solid.boundaryFacetAreaVector(i);
+        addFaceForce
+        (
+            solid, facets[i].data(), vector(S[0], S[1], S[2]),
+            p, gradU, alpha, nu, hint
+        );
+    }
+
+    // Both faces of every broken joint: a crack the fluid may enter
+    const int nv = dim + 1;
+    for (const fdem::crack& cr : solid.cracks())
+    {
+        const std::array<int, 6> jn = solid.jointNodes(cr.joint);
+        for (int side = 0; side < 2; ++side)
+        {
+            int nodes[3];
+            for (int k = 0; k < dim; ++k) nodes[k] = jn[2*k + side];
+
+            // Outward normal of this side's element: away from its
+            // opposite vertex
+            const int e = nodes[0]/nv;
+            int opposite = -1;
+            for (int k = 0; k < nv; ++k)
+            {
+                const int node = e*nv + k;
+                bool onFace = false;
+                for (int m = 0; m < dim; ++m) onFace |= (nodes[m] == node);
+                if (!onFace) opposite = node;
+            }
+            auto X = [&](int node)
+            {
+                return vector(solid.x()[node], solid.y()[node], solid.z()[node]);
+            };
+            vector S;
+            if (dim == 2)
+            {
+                const vector d = X(nodes[1]) - X(nodes[0]);
+                S = vector(d.y(), -d.x(), 0);
+            }
+            else
+            {
+                S = 0.5*((X(nodes[1]) - X(nodes[0])) ^ (X(nodes[2]) - X(nodes[0])));
+            }
+            vector c(Zero);
+            for (int k = 0; k < dim; ++k) c += X(nodes[k]);
+            c /= dim;
+            if ((S & (c - X(opposite))) < 0)
+            {
+                S = -S;
+            }
+            addFaceForce(solid, nodes, S, p, gradU, alpha, nu, hint);
+        }
+    }
+}
+
+
+bool Foam::fluidCoupling::mapSolid(const fdem::solid& solid, const bool force)
+{
+    // Cracks change what is solid at once: map then, whatever the interval
+    const label nCracks = label(solid.cracks().size());
+    if
+    (
+        !force && ++callsSinceMap_ < mapInterval_ && nCracks == nCracksAtMap_
+    )
+    {
+        return false;
+    }
+    callsSinceMap_ = 0;
+    nCracksAtMap_ = nCracks;
+
+    const int dim = solid.dim();
+    const int nv = dim + 1;
+    const int nE = solid.nElements();
+
+    std::vector<double> points(size_t(nE)*nv*dim), velocities(points.size());
+    for (int e = 0; e < nE; ++e)
+    {
+        for (int k = 0; k < nv; ++k)
+        {
+            const int node = e*nv + k;
+            const size_t o = (size_t(e)*nv + k)*dim;
+            points[o] = solid.x()[node];
+            points[o + 1] = solid.y()[node];
+            velocities[o] = solid.vx()[node];
+            velocities[o + 1] = solid.vy()[node];
+            if (dim == 3)
+            {
+                points[o + 2] = solid.z()[node];
+                velocities[o + 2] = solid.vz()[node];
+            }
+        }
+    }
+
+    volScalarField& alpha = mesh_.lookupObjectRef<volScalarField>("alphaSolid");
+    volVectorField& Us = mesh_.lookupObjectRef<volVectorField>("Usolid");
+    lastMap_ = mapping_->map(dim, points, velocities, alpha, Us);
+    return true;
+}
+
+
+// ************************************************************************* //

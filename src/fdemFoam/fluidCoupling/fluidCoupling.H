@@ -1,0 +1,157 @@
+/*---------------------------------------------------------------------------*\
+  fdemFoam: the OpenFOAM side
+
+Class
+    Foam::fluidCoupling
+
+Description
+    The two-way coupling of the fdemSolid function object with the fluid of
+    ibPimpleFoam, once a fluid time step (explicit, staggered):
+
+    1. fluid -> solid: on every solid face exposed to fluid (the boundary
+       facets and both faces of every broken joint) the traction
+
+           t = -(rho_f p + p_back) n + rho_f nu (grad U + grad U^T) n
+
+       (p kinematic, n the face's outward normal) is sampled half a fluid
+       cell outside the face and applied as nodal forces, t A / dim on each
+       of the face's nodes, held over the solid's sub-steps. A face whose
+       sample point is not in the fluid mesh, or lies in solid (alphaSolid
+       >= 0.5: a closed crack, a face against another fragment), is not
+       wetted and gets nothing; so fluid reaches open cracks and pores but
+       not closed ones. Detached fragments are carried the same way.
+    2. solid -> fluid: alphaSolid and Usolid are mapped onto the fluid mesh
+       by a run-time selected solidToFluidMapping (conservative).
+
+    Pressure sign: pressures positive in compression; the traction pushes
+    into the solid. p_back is the back pressure (the initial water
+    pressure acting on the rock).
+
+Usage
+    Entries of the fdemSolid function object (system/controlDict) used
+    here:
+    \table
+        Property     | Description                         | Required | Default
+        rhoFluid     | fluid density [kg/m^3], > 0         | no       | 1000
+        backPressure | added to the fluid pressure on the solid [Pa] | no | 0
+        fluidForces  | apply the fluid traction to the solid | no     | yes
+        p            | kinematic pressure field name       | no       | p
+        U            | velocity field name                 | no       | U
+        mapping      | solidToFluidMapping dictionary      | no       | { model sampling; }
+        mapInterval  | map every N-th step, and whenever joints broke since the last map (the mapping can cost more than the solid: rock moves microns per step) | no | 1
+    \endtable
+
+SourceFiles
+    fluidCoupling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fluidCoupling_H
+#define fluidCoupling_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "solidToFluidMapping.H"
+#include "solid.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class fluidCoupling Declaration
+\*---------------------------------------------------------------------------*/
+
+class fluidCoupling
+{
+    // Private data
+
+        //- The fluid mesh
+        const fvMesh& mesh_;
+
+        //- Fluid density [kg/m^3]
+        scalar rhoFluid_;
+
+        //- Back pressure [Pa]
+        scalar backPressure_;
+
+        //- Apply the fluid traction to the solid?
+        bool fluidForces_;
+
+        //- Field names
+        word pName_;
+        word UName_;
+
+        //- The solid -> fluid mapping
+        autoPtr<solidToFluidMapping> mapping_;
+
+        //- Statistics of the last mapping
+        solidToFluidMapping::mappingStatistics lastMap_;
+
+        //- Map every mapInterval_ calls; calls since the last map, and the
+        //  number of cracks then
+        label mapInterval_;
+        label callsSinceMap_;
+        label nCracksAtMap_;
+
+        //- Wetted faces and total fluid force on the solid at the last step
+        label nWetted_;
+        vector fluidForce_;
+
+
+    // Private Member Functions
+
+        //- Add the traction on one face to the solid's external forces:
+        //  nodes (dim of them), outward area vector S
+        void addFaceForce
+        (
+            fdem::solid& solid,
+            const int* nodes,
+            const vector& S,
+            const volScalarField& p,
+            const volTensorField& gradU,
+            const volScalarField& alpha,
+            const scalar nu,
+            label& cellHint
+        );
+
+
+public:
+
+    // Constructors
+
+        //- From the fluid mesh and the function object's dictionary
+        fluidCoupling(const fvMesh& mesh, const dictionary& dict);
+
+
+    // Member Functions
+
+        //- Set the solid's external forces from the fluid (step 1)
+        void applyFluidForces(fdem::solid& solid);
+
+        //- Map the solid onto alphaSolid and Usolid (step 2), if due or
+        //  forced; returns whether it mapped
+        bool mapSolid(const fdem::solid& solid, const bool force = false);
+
+        //- Statistics of the last mapping
+        const solidToFluidMapping::mappingStatistics& lastMap() const
+        {
+            return lastMap_;
+        }
+
+        //- Wetted faces at the last step
+        label nWetted() const { return nWetted_; }
+
+        //- Total fluid force on the solid at the last step [N; N/m in 2D]
+        const vector& fluidForce() const { return fluidForce_; }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
