@@ -271,14 +271,20 @@ void fdem::solid::step(const double dt)
 }
 
 
-int fdem::solid::advance(const double deltaT)
+int fdem::solid::advance(const double deltaT, const double maxStep)
 {
     if (!(deltaT >= 0) || !std::isfinite(deltaT))
     {
         throw error(msg("advance deltaT = ", deltaT, " s: allowed >= 0"));
     }
+    if (maxStep > stableTimeStep())
+    {
+        throw error(msg("time step ", maxStep, " s is above the stable step ",
+            stableTimeStep(), " s: allowed <= the stable step (or none: "
+            "automatic)"));
+    }
     if (deltaT == 0) return 0;
-    const double dtS = stableTimeStep();
+    const double dtS = maxStep > 0 ? maxStep : stableTimeStep();
     const double t0 = time_;
     long n = std::max(1L, long(std::ceil(deltaT/dtS*(1 - 1e-12))));
     while (deltaT/n > dtS) ++n;

@@ -192,9 +192,10 @@ public:
         //  dt > stableTimeStep() or dt <= 0
         void step(double dt);
 
-        //- Sub-cycle with equal steps <= stableTimeStep() to reach exactly
-        //  time() + deltaT; returns the number of sub-steps
-        int advance(double deltaT);
+        //- Sub-cycle with equal steps <= stableTimeStep() (or <= maxStep
+        //  if > 0; a maxStep above the stable step throws fdem::error) to
+        //  reach exactly time() + deltaT; returns the number of sub-steps
+        int advance(double deltaT, double maxStep = -1);
 
         //- Current time [s]
         double time() const { return time_; }

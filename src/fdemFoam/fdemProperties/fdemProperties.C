@@ -218,7 +218,8 @@ Foam::fdemProperties::fdemProperties
     ),
     meshFile_(),
     settings_(),
-    vtkAscii_(false)
+    vtkAscii_(false),
+    deltaT_(-1)
 {
     readSettings();
 }
@@ -317,6 +318,8 @@ void Foam::fdemProperties::readSettings()
             << dict.name() << ": allowed 0 < safetyFactor <= 1"
             << exit(FatalIOError);
     }
+
+    deltaT_ = getAboveOrDefault(dict, "deltaT", -1, 0);
 
     const word format = dict.getOrDefault<word>("vtkFormat", "binary");
     if (format != "binary" && format != "ascii")

@@ -80,6 +80,7 @@ Usage
 
     gravity         (0 0 0);               // [m/s^2]
     safetyFactor    0.5;                   // on the critical time step
+    deltaT          1e-9;                  // solid step [s] (default: automatic)
     vtkFormat       binary;                // binary | ascii
     \endverbatim
 
@@ -113,6 +114,7 @@ Usage
         rampTime        | linear ramp of the value [s], >= 0   | no       | 0
         gravity         | gravity vector [m/s^2]               | no       | (0 0 0)
         safetyFactor    | time-step safety factor, in (0, 1]   | no       | 0.5
+        deltaT          | solid time step [s]; above the stable step is refused | no | automatic
         vtkFormat       | binary or ascii                      | no       | binary
     \endtable
 
@@ -153,6 +155,9 @@ class fdemProperties
 
         //- Write VTK in ASCII (else appended binary)
         bool vtkAscii_;
+
+        //- User solid time step [s]; <= 0: automatic
+        scalar deltaT_;
 
 
     // Private Member Functions
@@ -206,6 +211,9 @@ public:
 
         //- VTK in ASCII?
         bool vtkAscii() const { return vtkAscii_; }
+
+        //- User solid time step [s]; <= 0: automatic
+        scalar deltaT() const { return deltaT_; }
 
 
     // Checked reading (used by the other dictionaries of fdemFoam too)

@@ -186,6 +186,19 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
             << exit(FatalIOError);
     }
 
+    // A user step above the stable one would blow up: refuse it
+    const scalar dtUser = properties_->deltaT();
+    if (dtUser > solid_->stableTimeStep())
+    {
+        FatalIOErrorInFunction(*properties_)
+            << "entry 'deltaT' = " << dtUser << " in "
+            << properties_->objectPath() << ": above the stable time step "
+            << solid_->stableTimeStep() << " s (eq. (11) of the report times"
+            << " safetyFactor " << properties_->settings().safetyFactor
+            << "); allowed <= " << solid_->stableTimeStep()
+            << ", or no entry for the automatic step" << exit(FatalIOError);
+    }
+
     Info<< type() << ' ' << name() << ": " << solid_->dim() << "D solid from "
         << properties_->meshFile().name() << ": "
         << solid_->nElements() << " elements, " << solid_->nNodes()
@@ -193,7 +206,14 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
         << solid_->nBoundaryFacets() << " boundary facets" << nl
         << "    stable time step " << solid_->stableTimeStep() << " s"
         << " (safety factor " << properties_->settings().safetyFactor
-        << "), " << label(time_.deltaTValue()/solid_->stableTimeStep()) + 1
+        << ")";
+    const scalar dtSolid =
+        properties_->deltaT() > 0 ? properties_->deltaT() : solid_->stableTimeStep();
+    if (properties_->deltaT() > 0)
+    {
+        Info<< ", user time step " << properties_->deltaT() << " s";
+    }
+    Info<< ", " << label(time_.deltaTValue()/dtSolid) + 1
         << " sub-steps per time step of " << time_.deltaTValue() << " s"
         << nl << endl;
 
@@ -253,7 +273,7 @@ bool Foam::functionObjects::fdemSolid::execute()
     {
         try
         {
-            nSub = solid_->advance(deltaT);
+            nSub = solid_->advance(deltaT, properties_->deltaT());
             solidWall_ += timer.timeIncrement();
         }
         catch (const std::exception& e)

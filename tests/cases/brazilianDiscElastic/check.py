@@ -7,7 +7,8 @@ Checks:
 - the two platen reactions balance (quasi-static): 5 % of P;
 - energy balance in energy.dat: |balance| <= 1 % of the external work;
 - the VTK series lists every write;
-- E = -1 is refused: non-zero exit, message naming the file, entry, value.
+- E = -1 is refused: non-zero exit, message naming the file, entry, value;
+- a solid deltaT of twice the stable step is refused likewise.
 """
 import glob
 import math
@@ -66,4 +67,11 @@ log = open(os.path.join(bad, 'log.fdemSolidFoam')).read()
 ok = status != 0 and "entry 'E' = -1" in log and 'fdemProperties' in log and '> 0' in log
 c.true('badInputRefused', ok,
        f'exit status {status}; message names file, entry, value, allowed range: {ok}')
+
+bad = os.path.join(run, 'badDeltaT')
+status = int(open(os.path.join(bad, 'exitStatus')).read())
+log = open(os.path.join(bad, 'log.fdemSolidFoam')).read()
+ok = status != 0 and "entry 'deltaT'" in log and 'above the stable time step' in log
+c.true('unstableStepRefused', ok,
+       f'deltaT = 2 x stable step: exit status {status}, refused naming the entry and the stable step: {ok}')
 c.exit()
