@@ -71,7 +71,7 @@ Usage
         rhoFluid     | fluid density [kg/m^3] (coupled)     | no       | 1000
         backPressure | added to the fluid pressure on the solid [Pa] (coupled) | no | 0
         fluidForces  | fluid traction on the solid (coupled) | no      | yes
-        mapping      | solid -> fluid mapping (coupled), see solidToFluidMapping | no | { model sampling; }
+        mapping      | solid -> fluid mapping (coupled), see solidToFluidMapping | no | { model exactOverlap; }
     \endtable
 
 See also

@@ -25,7 +25,7 @@ Foam::fluidCoupling::fluidCoupling(const fvMesh& mesh, const dictionary& dict)
     fluidForce_(Zero)
 {
     dictionary mappingDict;
-    mappingDict.add("model", word("sampling"));
+    mappingDict.add("model", word("exactOverlap"));
     if (dict.found("mapping"))
     {
         mappingDict = dict.subDict("mapping");
@@ -55,6 +55,30 @@ Foam::fluidCoupling::fluidCoupling(const fvMesh& mesh, const dictionary& dict)
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+Foam::label Foam::fluidCoupling::findCell
+(
+    const point& p,
+    const label cached
+) const
+{
+    if (cached >= 0)
+    {
+        if (mesh_.pointInCell(p, cached, polyMesh::FACE_PLANES))
+        {
+            return cached;
+        }
+        for (const label nbr : mesh_.cellCells()[cached])
+        {
+            if (mesh_.pointInCell(p, nbr, polyMesh::FACE_PLANES))
+            {
+                return nbr;
+            }
+        }
+    }
+    return mesh_.findCell(p, polyMesh::FACE_PLANES);
+}
+
+
 void Foam::fluidCoupling::addFaceForce
 (
     fdem::solid& solid,
@@ -64,9 +88,18 @@ void Foam::fluidCoupling::addFaceForce
     const volTensorField& gradU,
     const volScalarField& alpha,
     const scalar nu,
-    label& cellHint
+    label& cell,
+    label& skip
 )
 {
+    // Outside the fluid mesh last time: look again only now and then
+    constexpr label recheckInterval = 20;
+    if (skip > 0)
+    {
+        --skip;
+        return;
+    }
+
     const int dim = solid.dim();
     const scalar A = mag(S);
     if (A < VSMALL)
@@ -89,20 +122,25 @@ void Foam::fluidCoupling::addFaceForce
     }
 
     // Half a fluid cell outside the face: the fluid side of the interface
-    label cell = (cellHint >= 0 && mesh_.pointInCell(c, cellHint))
-        ? cellHint : mesh_.findCell(c);
-    if (cell < 0)
+    const label faceCell = findCell(c, cell);
+    if (faceCell < 0)
     {
+        cell = -1;
+        skip = recheckInterval;
         return;
     }
     const scalar h =
         dim == 2
-      ? Foam::sqrt(mesh_.V()[cell]/(mesh_.bounds().span().z()))
-      : Foam::cbrt(mesh_.V()[cell]);
-    const point sample = c + 0.5*h*n;
-    label sampleCell = mesh_.findCell(sample);
-    cellHint = cell;
-    if (sampleCell < 0 || alpha[sampleCell] >= 0.5)
+      ? Foam::sqrt(mesh_.V()[faceCell]/(mesh_.bounds().span().z()))
+      : Foam::cbrt(mesh_.V()[faceCell]);
+    const label sampleCell = findCell(c + 0.5*h*n, faceCell);
+    cell = faceCell;
+    if (sampleCell < 0)
+    {
+        skip = recheckInterval;
+        return;
+    }
+    if (alpha[sampleCell] >= 0.5)
     {
         return;
     }
@@ -158,22 +196,28 @@ void Foam::fluidCoupling::applyFluidForces(fdem::solid& solid)
     }
 
     const int dim = solid.dim();
-    label hint = -1;
+    const std::vector<std::array<int, 3>>& facets = solid.boundaryFacetNodes();
+    const size_t nFaces = facets.size() + 2*solid.cracks().size();
+    if (sampleCell_.size() != nFaces)
+    {
+        sampleCell_.resize(nFaces, -1);
+        skip_.resize(nFaces, 0);
+    }
 
     // Outer surface
-    const std::vector<std::array<int, 3>>& facets = solid.boundaryFacetNodes();
     for (int i = 0; i < int(facets.size()); ++i)
     {
         const std::array<double, 3> S = solid.boundaryFacetAreaVector(i);
         addFaceForce
         (
             solid, facets[i].data(), vector(S[0], S[1], S[2]),
-            p, gradU, alpha, nu, hint
+            p, gradU, alpha, nu, sampleCell_[i], skip_[i]
         );
     }
 
     // Both faces of every broken joint: a crack the fluid may enter
     const int nv = dim + 1;
+    label face = label(facets.size());
     for (const fdem::crack& cr : solid.cracks())
     {
         const std::array<int, 6> jn = solid.jointNodes(cr.joint);
@@ -214,7 +258,12 @@ void Foam::fluidCoupling::applyFluidForces(fdem::solid& solid)
             {
                 S = -S;
             }
-            addFaceForce(solid, nodes, S, p, gradU, alpha, nu, hint);
+            addFaceForce
+            (
+                solid, nodes, S, p, gradU, alpha, nu, sampleCell_[face],
+                skip_[face]
+            );
+            ++face;
         }
     }
 }

@@ -99,6 +99,16 @@ class fluidCoupling
         label nWetted_;
         vector fluidForce_;
 
+        //- The fluid cell of each face's sample point at the last step
+        //  (boundary facets, then two per crack): the rock moves microns a
+        //  step, so the cell rarely changes and the search is skipped
+        std::vector<label> sampleCell_;
+
+        //- Steps until a face found outside the fluid (or dry: its sample
+        //  point outside the mesh) is searched for again: failed searches
+        //  are the costly ones
+        std::vector<label> skip_;
+
 
     // Private Member Functions
 
@@ -113,8 +123,13 @@ class fluidCoupling
             const volTensorField& gradU,
             const volScalarField& alpha,
             const scalar nu,
-            label& cellHint
+            label& cell,
+            label& skip
         );
+
+        //- The cell holding p: the cached one, one of its neighbours, or
+        //  a search of the mesh; -1 outside the mesh
+        label findCell(const point& p, const label cached) const;
 
 
 public:

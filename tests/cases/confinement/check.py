@@ -7,7 +7,9 @@ Cases (run by Alltest under tests/run/confinement/):
 - disc2D: disc, radial pressure 5 MPa on the rim, in-plane -5 MPa, cohesive
   joints;
 each after 100 us (thousands of solid steps, ~50 P-wave transits): max
-nodal speed <= 1e-9 m/s and max displacement <= 1e-12 m (the elastic
+nodal speed <= 1e-7 m/s (an unbalanced load of 30 MPa would give
+sigma/(rho c_p) ~ 4 m/s; round-off leaves ~3e-9 m/s) and max displacement
+<= 1e-12 m (the elastic
 scale of the sample, sigma L/E, is 1.5e-5 m: 7 orders below), element
 stress = initialStress within 1e-6 of the largest in-situ magnitude.
 - skempton: undrained (biotUndrained, B = 0.8) 3D box, boundary pressures
@@ -43,7 +45,10 @@ def last_vtu(case):
 
 def field(g, name, cell=True):
     d = g.GetCellData() if cell else g.GetPointData()
-    return vtk_to_numpy(d.GetArray(name))
+    a = vtk_to_numpy(d.GetArray(name))
+    if a.ndim == 2 and a.shape[1] == 9:      # tensor: to xx yy zz xy yz xz
+        a = a[:, [0, 4, 8, 1, 5, 2]]
+    return a
 
 
 # Equilibrium cases: name, in-situ stress (xx yy zz xy yz xz) [Pa]
@@ -52,7 +57,7 @@ insitu = {
     'box3D': np.array([-30e6, -10e6, -10e6, 0, 0, 0]),
     'disc2D': np.array([-5e6, -5e6, 0, 0, 0, 0]),
 }
-vTol, uTol, sTol = 1e-9, 1e-12, 1e-6
+vTol, uTol, sTol = 1e-7, 1e-12, 1e-6
 for name, s0 in insitu.items():
     g = last_vtu(os.path.join(run, name))
     v = np.linalg.norm(field(g, 'velocity', False), axis=1).max()

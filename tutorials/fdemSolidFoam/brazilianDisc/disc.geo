@@ -1,12 +1,17 @@
 // Brazilian disc, 2D: diameter D = 10 mm (the report's Table 3), loading
-// arcs of +-5 degrees at the top and the bottom where the platens act.
+// arcs of +-alpha (default 5) degrees at the top and the bottom where the
+// rigid curved jaws act (ISRM: contact arc 2 alpha ~ 10 degrees).
 // Run: gmsh -2 -format msh22 disc.geo -o constant/disc.msh
-// Element size h (m): gmsh -setnumber h 2.5e-4 ...
+// Element size h (m), arc half-angle alpha (deg):
+//     gmsh -setnumber h 2.5e-4 -setnumber alpha 5 ...
 If (!Exists(h))
     h = 2.5e-4;
 EndIf
 R = 5e-3;
-a = 5*Pi/180;
+If (!Exists(alpha))
+    alpha = 5;
+EndIf
+a = alpha*Pi/180;              // half-angle of the loading arcs
 
 Point(1) = {0, 0, 0, h};
 Point(2) = {R*Sin(a),  R*Cos(a), 0, h};

@@ -87,7 +87,12 @@ if cfiles:
               f'{sum(mode == 3)} mixed ({100*sum(mode == 3)/n:.0f} % mixed)')
         i0 = order[0]
         print(f'first crack          at (x, y)/R = ({xyz[i0][0]/R:.2f}, {xyz[i0][1]/R:.2f}), t = {when[i0]:.4g} s')
-        central = sum(1 for i in first if abs(xyz[i][1]) < R / 3 and abs(xyz[i][0]) < R / 3)
-        print(f'first 10 % of cracks {central} of {len(first)} in the central third (|x|, |y| < R/3)')
+        central = sum(1 for i in first if abs(xyz[i][1]) < R / 2 and abs(xyz[i][0]) < 0.2 * R)
+        third = sum(1 for i in first if abs(xyz[i][1]) < R / 3 and abs(xyz[i][0]) < 0.2 * R)
+        print(f'first 10 % of cracks {central} of {len(first)} within |x| < 0.2 R, |y| < R/2 '
+              f'({third} within |y| < R/3)')
+        pk = rows[k][0]
+        print(f'by the peak          {sum(1 for i in range(n) if when[i] <= pk)} broken joints '
+              f'(the first breaks at {when[i0]/pk:.3f} of the peak time)')
         band = sum(1 for i in range(n) if abs(xyz[i][0]) < 0.2 * R)
         print(f'along the diameter   {band} of {n} cracks within |x| < 0.2 R of the loaded diameter')

@@ -1,1 +1,173 @@
-print("stub")
+#!/usr/bin/python3
+"""Summary of a water-jet run (waterJet2D, waterJet2DConfined, waterJet3D).
+
+    summary.py [case]      (default: this directory)
+
+Prints: cracks by mode (1 tensile, 2 shear, 3 mixed) and the mixed-mode
+share, fragments and the detached volume (area per metre in 2D), the
+spread of the broken joints (x range, depth below the top), the peak
+stagnation pressure on the rock (probe on the axis, first fluid cell above
+the rock; rho_f p + backPressure) and the run time. Also importable:
+results(case) returns the numbers as a dict (used by the case tests).
+"""
+import glob
+import os
+import re
+import struct
+import sys
+
+
+def table(case, name):
+    """Rows (lists of floats) of postProcessing/fdemSolid/<t>/<name>."""
+    files = sorted(glob.glob(os.path.join(case, 'postProcessing', 'fdemSolid',
+                                          '*', name)))
+    rows = []
+    for f in files:
+        for line in open(f):
+            if line.strip() and not line.startswith('#'):
+                rows.append([float(v) for v in line.split()])
+    return rows
+
+
+def read_vtu(path):
+    """Points and cell data of a VTK XML .vtu (ascii or raw appended)."""
+    data = open(path, 'rb').read()
+    head, _, app = data.partition(b'<AppendedData encoding="raw">')
+    head = head.decode('latin-1')
+    start = app.find(b'_') + 1 if app else 0
+    out = {}
+    for m in re.finditer(r'<DataArray([^>]*)>([^<]*)', head):
+        attrs = dict(re.findall(r'(\w+)="([^"]*)"', m.group(1)))
+        name = attrs.get('Name', '')
+        typ = attrs.get('type', 'Float64')
+        nc = int(attrs.get('NumberOfComponents', '1'))
+        fmt = {'Float64': 'd', 'Float32': 'f', 'Int32': 'i', 'Int64': 'q',
+               'UInt8': 'B', 'UInt32': 'I', 'UInt64': 'Q'}[typ]
+        if attrs.get('format') == 'appended':
+            o = start + int(attrs['offset'])
+            nbytes = struct.unpack('<Q', app[o:o + 8])[0]
+            vals = struct.unpack('<%d%s' % (nbytes // struct.calcsize(fmt), fmt),
+                                 app[o + 8:o + 8 + nbytes])
+        else:
+            vals = [float(v) for v in m.group(2).split()]
+        out[name] = [tuple(vals[i:i + nc]) for i in range(0, len(vals), nc)] \
+            if nc > 1 else list(vals)
+    return out
+
+
+def last_cracks_vtu(case):
+    files = glob.glob(os.path.join(case, 'VTK', 'fdemSolidCracks', '*.vtu'))
+    if not files:
+        return None
+
+    def key(f):
+        n = re.findall(r'(\d+)\.vtu$', f)
+        return int(n[0]) if n else -1
+    return read_vtu(max(files, key=key))
+
+
+def control(case, key, default=0.0):
+    text = open(os.path.join(case, 'system', 'controlDict')).read()
+    m = re.search(r'\b' + key + r'\s+([-+0-9.eE]+)\s*;', text)
+    return float(m.group(1)) if m else default
+
+
+def results(case='.'):
+    r = {}
+    cr = table(case, 'cracks.dat')
+    t, nT, nS, nM, n, share = cr[-1][:6] if cr else (0, 0, 0, 0, 0, 0)
+    r.update(time=t, tensile=int(nT), shear=int(nS), mixed=int(nM),
+             cracks=int(n), mixedShare=share)
+    first = next((row for row in cr if row[4] > 0), None)
+    r['firstCrackTime'] = first[0] if first else None
+    r['firstCrackMode'] = (('tensile', 'shear', 'mixed')[
+        [first[1] > 0, first[2] > 0, first[3] > 0].index(True)]
+        if first else None)
+    fr = table(case, 'fragments.dat')
+    r['fragments'] = int(fr[-1][1]) if fr else 1
+    r['detached'] = fr[-1][2] if fr else 0.0
+
+    # Where the broken joints are: midpoints of the crack lines
+    r['crackXmin'] = r['crackXmax'] = r['crackDepth'] = r['crackXstd'] = 0.0
+    vtu = last_cracks_vtu(case)
+    if vtu and vtu.get('Points') and vtu.get('connectivity'):
+        P, conn = vtu['Points'], [int(c) for c in vtu['connectivity']]
+        offs = [int(o) for o in vtu['offsets']]
+        mids, s = [], 0
+        for e in offs:
+            pts = [P[i] for i in conn[s:e]]
+            mids.append(tuple(sum(p[k] for p in pts)/len(pts) for k in range(3)))
+            s = e
+        if mids:
+            xs = [m[0] for m in mids]
+            ys = [m[1] for m in mids]
+            xm = sum(xs)/len(xs)
+            r['crackXmin'], r['crackXmax'] = min(xs), max(xs)
+            r['crackXstd'] = (sum((x - xm)**2 for x in xs)/len(xs))**0.5
+            r['crackDepth'] = max(ys) - min(ys) if len(ys) > 1 else 0.0
+            r['crackYmin'] = min(ys)
+
+    # Peak stagnation pressure: probe 0 (axis, first fluid cell above rock)
+    rho = control(case, 'rhoFluid', 1000)
+    pBack = control(case, 'backPressure', 0)
+    r['backPressure'] = pBack
+    pk, tk = 0.0, 0.0
+    for f in glob.glob(os.path.join(case, 'postProcessing', 'probes', '*', 'p')):
+        for line in open(f):
+            if line.startswith('#'):
+                continue
+            v = line.split()
+            if len(v) > 1 and float(v[1]) > pk:
+                pk, tk = float(v[1]), float(v[0])
+    r['peakStagnation'] = rho*pk + pBack
+    r['peakStagnationTime'] = tk
+
+    # Run time: the solver's last ClockTime, and the solid's wall share
+    log = os.path.join(case, 'log.ibPimpleFoam')
+    r['wall'] = r['cpu'] = r['solidWall'] = 0.0
+    if os.path.exists(log):
+        text = open(log).read()
+        ct = re.findall(r'ExecutionTime = ([0-9.eE+-]+) s\s+ClockTime = ([0-9.eE+-]+) s', text)
+        if ct:
+            r['cpu'], r['wall'] = float(ct[-1][0]), float(ct[-1][1])
+        sw = re.findall(r'wall time ([0-9.eE+-]+) s: solid ([0-9.eE+-]+)'
+                        r'(?:, fluid forces ([0-9.eE+-]+), mapping ([0-9.eE+-]+))?', text)
+        if sw:
+            r['solidWall'] = float(sw[-1][1])
+            r['couplingWall'] = sum(float(v) for v in sw[-1][2:] if v)
+        r['fluidSteps'] = len(re.findall(r'^Time = ', text, re.M))
+        ss = re.findall(r'sub-steps \((\d+) in all\)', text)
+        r['solidSteps'] = int(ss[-1]) if ss else 0
+    return r
+
+
+def main():
+    case = sys.argv[1] if len(sys.argv) > 1 else '.'
+    r = results(case)
+    n = max(r['cracks'], 1)
+    print(f"Water jet on rock: {os.path.basename(os.path.abspath(case))}, "
+          f"t = {r['time']*1e6:.1f} us")
+    print(f"  cracks (broken joints): {r['cracks']}: tensile {r['tensile']} "
+          f"({100*r['tensile']/n:.0f} %), shear {r['shear']} "
+          f"({100*r['shear']/n:.0f} %), mixed {r['mixed']} "
+          f"({100*r['mixed']/n:.0f} %)")
+    print(f"  mixed-mode share: {100*r['mixedShare']:.1f} %")
+    if r['firstCrackTime'] is not None:
+        print(f"  first crack: {r['firstCrackMode']} at "
+              f"{r['firstCrackTime']*1e6:.1f} us")
+    print(f"  fragments: {r['fragments']}, detached volume "
+          f"{r['detached']*1e6:.4g} mm^2 (area per metre thickness in 2D)")
+    if r['cracks']:
+        print(f"  broken joints span x = {r['crackXmin']*1e3:.2f} .. "
+              f"{r['crackXmax']*1e3:.2f} mm (std {r['crackXstd']*1e3:.2f} mm), "
+              f"depth range {r['crackDepth']*1e3:.2f} mm")
+    print(f"  peak stagnation pressure on the rock: "
+          f"{r['peakStagnation']/1e6:.2f} MPa at {r['peakStagnationTime']*1e6:.1f} us "
+          f"(backPressure {r['backPressure']/1e6:g} MPa included)")
+    print(f"  run time: {r['wall']:.0f} s wall, {r['cpu']:.0f} s CPU "
+          f"(solid {r['solidWall']:.0f} s, coupling {r.get('couplingWall', 0):.0f} s); {r.get('fluidSteps', 0)} fluid steps, "
+          f"{r.get('solidSteps', 0)} solid sub-steps")
+
+
+if __name__ == '__main__':
+    main()

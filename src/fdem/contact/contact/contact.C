@@ -75,10 +75,15 @@ void fdem::contact::updateTopology(const std::vector<char>& jointBroken)
     // Free faces and intact face neighbours
     std::vector<char> freeFace(size_t(nE)*nv, 1);
     std::vector<int> nb(size_t(nE)*nv, -1);
+    // Elements across a broken joint: never excluded from each other, so
+    // that contact takes over at once from a joint that breaks closed (in
+    // shear under compression); else the faces would pass through each
+    // other until the joints around their points break, and then meet
+    // deep in overlap
+    std::vector<int> nbBroken(size_t(nE)*nv, -1);
     const int faceSum = dim_*(dim_ + 1)/2;
     for (int j = 0; j < d.nJoints_; ++j)
     {
-        if (!jointBroken.empty() && jointBroken[j]) continue;
         const int* jn = &d.jointNodes_[size_t(j)*2*dim_];
         const int eA = jn[0]/nv, eB = jn[1]/nv;
         int fA = faceSum, fB = faceSum;
@@ -86,6 +91,12 @@ void fdem::contact::updateTopology(const std::vector<char>& jointBroken)
         {
             fA -= jn[2*p] % nv;
             fB -= jn[2*p + 1] % nv;
+        }
+        if (!jointBroken.empty() && jointBroken[j])
+        {
+            nbBroken[size_t(eA)*nv + fA] = eB;
+            nbBroken[size_t(eB)*nv + fB] = eA;
+            continue;
         }
         freeFace[size_t(eA)*nv + fA] = 0;
         freeFace[size_t(eB)*nv + fB] = 0;
@@ -186,7 +197,13 @@ void fdem::contact::updateTopology(const std::vector<char>& jointBroken)
             {
                 if (k != i && active[S[k]] && find(i) == find(k))
                 {
-                    ex.push_back({{S[i], S[k]}});
+                    bool acrossCrack = false;
+                    for (int f = 0; f < nv; ++f)
+                    {
+                        acrossCrack = acrossCrack
+                         || nbBroken[size_t(S[i])*nv + f] == S[k];
+                    }
+                    if (!acrossCrack) ex.push_back({{S[i], S[k]}});
                 }
             }
         }
