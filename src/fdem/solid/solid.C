@@ -237,24 +237,36 @@ void fdem::solid::estimateCriticalStep()
     {
         for (const auto& l : jointLaws_) kj = std::max(kj, l->maxPenalty());
     }
-    const double k = kj + (contact_ ? contact_->maxPenalty() : 0);
-    double dt = 1e300;
-    for (int e = 0; e < d.nElements_; ++e)
+    // Contact stiffens only where elements touch: without active contact
+    // elements (an intact body) its penalty does not count
+    for (int withContact = 0; withContact < 2; ++withContact)
     {
-        const stVenantKirchhoff& m = materials_[elementMaterial_[e]];
-        const double M = m.pWaveModulus();
-        const double dt0 =
-            d.minAltitude_[e]*std::sqrt(m.rho/(dim_*(M + k)));
-        const double z = m.mu/(M*dt0);
-        dt = std::min(dt, dt0*(std::sqrt(1 + z*z) - z));
+        const double k =
+            kj + (withContact && contact_ ? contact_->maxPenalty() : 0);
+        double dt = 1e300;
+        for (int e = 0; e < d.nElements_; ++e)
+        {
+            const stVenantKirchhoff& m = materials_[elementMaterial_[e]];
+            const double M = m.pWaveModulus();
+            const double dt0 =
+                d.minAltitude_[e]*std::sqrt(m.rho/(dim_*(M + k)));
+            const double z = m.mu/(M*dt0);
+            dt = std::min(dt, dt0*(std::sqrt(1 + z*z) - z));
+        }
+        (withContact ? dtCriticalContact_ : dtCritical_) = dt;
     }
-    dtCritical_ = dt;
+}
+
+
+bool fdem::solid::contactActive() const
+{
+    return contact_ && !contact_->activeElements().empty();
 }
 
 
 double fdem::solid::stableTimeStep() const
 {
-    return safetyFactor_*dtCritical_;
+    return safetyFactor_*(contactActive() ? dtCriticalContact_ : dtCritical_);
 }
 
 
@@ -284,17 +296,33 @@ int fdem::solid::advance(const double deltaT, const double maxStep)
             "automatic)"));
     }
     if (deltaT == 0) return 0;
-    const double dtS = maxStep > 0 ? maxStep : stableTimeStep();
     const double t0 = time_;
-    long n = std::max(1L, long(std::ceil(deltaT/dtS*(1 - 1e-12))));
-    while (deltaT/n > dtS) ++n;
-    const double dt = deltaT/n;
-    for (long i = 0; i < n; ++i)
+
+    // Equal steps over what is left; once contact becomes active (the
+    // first cracks) the stable step falls: start over with the rest
+    long nTotal = 0;
+    double done = 0;
+    while (done < deltaT)
     {
-        if (dim_ == 2) stepDim<2>(dt); else stepDim<3>(dt);
+        const double rest = deltaT - done;
+        const double dtS =
+            maxStep > 0 ? std::min(maxStep, stableTimeStep()) : stableTimeStep();
+        long n = std::max(1L, long(std::ceil(rest/dtS*(1 - 1e-12))));
+        while (rest/n > dtS) ++n;
+        const double dt = rest/n;
+        const bool activeBefore = contactActive();
+        long i = 0;
+        while (i < n)
+        {
+            if (dim_ == 2) stepDim<2>(dt); else stepDim<3>(dt);
+            ++i;
+            if (contactActive() != activeBefore) break;
+        }
+        nTotal += i;
+        done = (i == n) ? deltaT : done + i*dt;
     }
     time_ = t0 + deltaT;
-    return int(n);
+    return int(nTotal);
 }
 
 
@@ -461,11 +489,12 @@ void fdem::solid::stepDim(const double dt)
         disc_->nNodes_,
         [&](const int n, std::array<double, 3>& acc)
         {
-            const double m = mass_[n];
+            const double mBody = mass_[n];
+            const double m = mBody + (addedMass_.empty() ? 0 : addedMass_[n]);
             const double alpha = materials_[elementMaterial_[n/nv]].alpha;
             for (int c = 0; c < Dim; ++c)
             {
-                const double fe = m*gravity_[c] + fExt_[c][n];
+                const double fe = mBody*gravity_[c] + fExt_[c][n];
                 const double vm = v_[c][n];
                 double vp;
                 const int i = owner[size_t(n)*3 + c];
@@ -531,6 +560,24 @@ const std::vector<double>& fdem::solid::X0() const { return disc_->X0_[0]; }
 const std::vector<double>& fdem::solid::Y0() const { return disc_->X0_[1]; }
 const std::vector<double>& fdem::solid::Z0() const { return disc_->X0_[2]; }
 const std::vector<double>& fdem::solid::mass() const { return mass_; }
+
+
+void fdem::solid::setAddedMass(const std::vector<double>& m)
+{
+    if (!m.empty() && int(m.size()) != disc_->nNodes_)
+    {
+        throw error(msg("added mass has ", m.size(), " values: allowed ",
+            disc_->nNodes_, " (one per node) or none"));
+    }
+    for (const double v : m)
+    {
+        if (!(v >= 0))
+        {
+            throw error(msg("added mass ", v, " kg: allowed >= 0"));
+        }
+    }
+    addedMass_ = m;
+}
 
 const std::vector<int>& fdem::solid::elementGroup() const
 {

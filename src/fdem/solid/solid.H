@@ -183,6 +183,11 @@ public:
 
     // Time stepping
 
+        //- Whether contact has active elements (free faces of several
+        //  bodies, or crack faces): only then does its penalty limit the
+        //  step
+        bool contactActive() const;
+
         //- Stable time step [s]: safetyFactor times the critical-step
         //  estimate (see README: minimum altitude, P-wave modulus, joint
         //  penalties, damping)
@@ -244,6 +249,12 @@ public:
 
         //- Lumped nodal mass [kg]
         const std::vector<double>& mass() const;
+
+        //- Added (virtual) mass per node [kg]: inertia of the fluid a
+        //  body drags along, added to the mass in the velocity update and
+        //  the kinetic energy (not to gravity). It stabilises the explicit
+        //  coupling of light detached fragments. Empty: none.
+        void setAddedMass(const std::vector<double>& m);
 
 
     // External (fluid) forces: added every step, kept until cleared
@@ -442,14 +453,19 @@ private:
         //- External (fluid) forces, persistent
         std::array<std::vector<double>, 3> fExt_;
 
+        //- Added mass per node (empty: none)
+        std::vector<double> addedMass_;
+
         //- Per-joint pair forces (on the first node of each pair)
         std::array<std::vector<double>, 3> jointForce_;
 
         //- Gravity
         std::array<double, 3> gravity_;
 
-        //- Critical step estimate (without the safety factor) and factor
+        //- Critical step estimate (without the safety factor): without
+        //  and with active contact; and the factor
         double dtCritical_;
+        double dtCriticalContact_ = 0;
         double safetyFactor_;
 
         double time_;

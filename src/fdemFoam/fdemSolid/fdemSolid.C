@@ -89,6 +89,10 @@ void Foam::functionObjects::fdemSolid::updateFragments()
         nFragments_ = frag.nFragments;
         detachedVolume_ = frag.detachedVolume;
         nCracksAtFragments_ = nCracks;
+        if (coupling_)
+        {
+            coupling_->updateAddedMass(*solid_, frag);
+        }
     }
 }
 

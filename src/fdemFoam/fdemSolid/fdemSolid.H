@@ -71,6 +71,9 @@ Usage
         rhoFluid     | fluid density [kg/m^3] (coupled)     | no       | 1000
         backPressure | added to the fluid pressure on the solid [Pa] (coupled) | no | 0
         fluidForces  | fluid traction on the solid (coupled) | no      | yes
+        minPressure  | cavitation: lowest pressure on the solid [Pa, gauge] (coupled) | no | -1e5
+        addedMassCoeff | added mass of detached fragments, C_a (coupled) | no | 1
+        mapInterval  | map the solid every N-th step (coupled) | no      | 1
         mapping      | solid -> fluid mapping (coupled), see solidToFluidMapping | no | { model exactOverlap; }
     \endtable
 

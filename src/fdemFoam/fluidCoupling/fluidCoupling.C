@@ -13,6 +13,11 @@ Foam::fluidCoupling::fluidCoupling(const fvMesh& mesh, const dictionary& dict)
     mesh_(mesh),
     rhoFluid_(fdemProperties::getAboveOrDefault(dict, "rhoFluid", 1000, 0)),
     backPressure_(dict.getOrDefault<scalar>("backPressure", 0)),
+    minPressure_(dict.getOrDefault<scalar>("minPressure", -1e5)),
+    addedMassCoeff_
+    (
+        fdemProperties::getAboveOrDefault(dict, "addedMassCoeff", 1, 0, false)
+    ),
     fluidForces_(dict.getOrDefault<Switch>("fluidForces", true)),
     pName_(dict.getOrDefault<word>("p", "p")),
     UName_(dict.getOrDefault<word>("U", "U")),
@@ -145,7 +150,8 @@ void Foam::fluidCoupling::addFaceForce
         return;
     }
 
-    const scalar pAbs = rhoFluid_*p[sampleCell] + backPressure_;
+    const scalar pAbs =
+        max(rhoFluid_*p[sampleCell] + backPressure_, minPressure_);
     const tensor& G = gradU[sampleCell];
     vector t = -pAbs*n + rhoFluid_*nu*((G + G.T()) & n);
     if (dim == 2)
@@ -166,6 +172,31 @@ void Foam::fluidCoupling::addFaceForce
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::fluidCoupling::updateAddedMass
+(
+    fdem::solid& solid,
+    const fdem::fragmentInfo& frag
+) const
+{
+    const int nv = solid.dim() + 1;
+    const int nE = solid.nElements();
+    bool anyAnchored = false;
+    for (const char a : frag.anchored) anyAnchored |= bool(a);
+
+    std::vector<double> added;
+    for (int e = 0; e < nE; ++e)
+    {
+        const int f = frag.elementFragment[e];
+        const bool detached = anyAnchored ? !frag.anchored[f] : f != frag.largest;
+        if (!detached || addedMassCoeff_ <= 0) continue;
+        if (added.empty()) added.assign(solid.nNodes(), 0);
+        const double m = addedMassCoeff_*rhoFluid_*solid.elementVolume()[e]/nv;
+        for (int k = 0; k < nv; ++k) added[e*nv + k] = m;
+    }
+    solid.setAddedMass(added);
+}
+
 
 void Foam::fluidCoupling::applyFluidForces(fdem::solid& solid)
 {

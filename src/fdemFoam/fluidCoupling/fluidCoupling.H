@@ -25,7 +25,16 @@ Description
 
     Pressure sign: pressures positive in compression; the traction pushes
     into the solid. p_back is the back pressure (the initial water
-    pressure acting on the rock).
+    pressure acting on the rock). Water cavitates instead of pulling: the
+    pressure on the solid, rho_f p + p_back, is kept at or above
+    minPressure (gauge; -1e5 Pa is vacuum at atmospheric ambient), since
+    an incompressible fluid's start-up vortices reach tens of MPa of
+    suction that real water cannot sustain.
+
+    Detached fragments carry an added mass C_a rho_f V (addedMassCoeff):
+    with the fluid load lagged one step, a fragment lighter than about
+    twice the water it displaces would otherwise gain energy every step
+    (the added-mass instability of explicit coupling).
 
 Usage
     Entries of the fdemSolid function object (system/controlDict) used
@@ -34,6 +43,8 @@ Usage
         Property     | Description                         | Required | Default
         rhoFluid     | fluid density [kg/m^3], > 0         | no       | 1000
         backPressure | added to the fluid pressure on the solid [Pa] | no | 0
+        minPressure  | lowest pressure the water can pull with: cavitation [Pa, gauge] | no | -1e5
+        addedMassCoeff | added-mass coefficient C_a of detached fragments: each carries C_a rho_f V of water along (stabilises the explicit coupling of light fragments); >= 0 | no | 1
         fluidForces  | apply the fluid traction to the solid | no     | yes
         p            | kinematic pressure field name       | no       | p
         U            | velocity field name                 | no       | U
@@ -75,6 +86,12 @@ class fluidCoupling
 
         //- Back pressure [Pa]
         scalar backPressure_;
+
+        //- Cavitation: lowest pressure on the solid [Pa, gauge]
+        scalar minPressure_;
+
+        //- Added-mass coefficient of detached fragments
+        scalar addedMassCoeff_;
 
         //- Apply the fluid traction to the solid?
         bool fluidForces_;
@@ -144,6 +161,14 @@ public:
 
         //- Set the solid's external forces from the fluid (step 1)
         void applyFluidForces(fdem::solid& solid);
+
+        //- Give the detached fragments their added mass (after fragments
+        //  changed)
+        void updateAddedMass
+        (
+            fdem::solid& solid,
+            const fdem::fragmentInfo& fragments
+        ) const;
 
         //- Map the solid onto alphaSolid and Usolid (step 2), if due or
         //  forced; returns whether it mapped

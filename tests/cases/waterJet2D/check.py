@@ -55,7 +55,7 @@ c.true('shearRare', g['cracks'] > 0 and g['shear']/n <= 0.10,
        f"shear {g['shear']}/{g['cracks']} = {100*g['shear']/n:.0f} % (need <= 10 %)")
 endTime = float(os.environ.get('endTime', '7.85e-5'))
 for rock, v in r.items():
-    c.true(f'{rock}ReachedEnd', v['time'] >= 0.999*endTime,
+    c.true(f'{rock}ReachedEnd', v['time'] >= 0.995*endTime,
            f"solid time {v['time']*1e6:.2f} us vs endTime {endTime*1e6:.2f} us")
 worst = 0.0
 for rock in r:

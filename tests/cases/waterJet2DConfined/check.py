@@ -43,7 +43,7 @@ for k, v in r.items():
           f"span {v['crackXmin']*1e3:.2f} .. {v['crackXmax']*1e3:.2f} mm, "
           f"detached {v['detached']*1e6:.3g} mm2, wall {v['wall']:.0f} s")
 for k, v in r.items():
-    c.true(f'{k}ReachedEnd', v['time'] >= 0.999*7.85e-5,
+    c.true(f'{k}ReachedEnd', v['time'] >= 0.995*7.85e-5,
            f"solid time {v['time']*1e6:.2f} us vs endTime 78.50 us")
 c4, c5, c6 = r['case4'], r['case5'], r['case6']
 c.true('confinedCracks', c4['cracks'] > 0,

@@ -21,7 +21,12 @@ Description
         this covers elements joined by an intact joint and elements of one
         intact body touching at a vertex or an edge, which overlap only by
         the joints' elastic play. Once the joints around the point break,
-        the pair may touch.
+        the pair may touch. The two elements of a broken joint are never
+        excluded: contact takes over at once from a joint that breaks
+        closed (in shear under compression); excluded until the crack
+        had grown round their points, they would pass through each other
+        and then meet deep in overlap (the energy blow-up of crushed
+        samples).
 
     Assembly without atomics: every candidate pair writes its node forces
     into its own slot of a pair buffer (parallel over pairs), then every
