@@ -4,6 +4,7 @@
 
 #include "contactModel.H"
 #include "error.H"
+#include "modelRegistry.H"
 
 std::map<std::string, fdem::contactModel::constructor>&
 fdem::contactModel::registry()
@@ -20,13 +21,8 @@ std::unique_ptr<fdem::contactModel> fdem::contactModel::New
     const modelCoeffs& coeffs
 )
 {
-    const auto it = registry().find(type);
-    if (it == registry().end())
-    {
-        std::string allowed = "none";
-        for (const auto& r : registry()) allowed += " " + r.first;
-        throw error(msg("contactModel '", type, "': allowed (", allowed,
-            ")"));
-    }
-    return it->second(coeffs);
+    return newModel<contactModel>
+    (
+        registry(), "contactModel", type, coeffs, "none"
+    );
 }

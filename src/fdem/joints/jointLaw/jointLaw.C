@@ -4,6 +4,7 @@
 
 #include "jointLaw.H"
 #include "error.H"
+#include "modelRegistry.H"
 
 std::map<std::string, fdem::jointLaw::constructor>&
 fdem::jointLaw::registry()
@@ -20,16 +21,8 @@ std::unique_ptr<fdem::jointLaw> fdem::jointLaw::New
     const modelCoeffs& coeffs
 )
 {
-    const auto it = registry().find(type);
-    if (it == registry().end())
-    {
-        std::string allowed;
-        for (const auto& r : registry())
-        {
-            allowed += (allowed.empty() ? "" : " ") + r.first;
-        }
-        throw error(msg("joint law (entry 'model') '", type, "': allowed (",
-            allowed, ")"));
-    }
-    return it->second(coeffs);
+    return newModel<jointLaw>
+    (
+        registry(), "joint law (entry 'model')", type, coeffs
+    );
 }

@@ -4,6 +4,7 @@
 
 #include "poroModel.H"
 #include "error.H"
+#include "modelRegistry.H"
 
 namespace
 {
@@ -34,15 +35,5 @@ std::unique_ptr<fdem::poroModel> fdem::poroModel::New
     const modelCoeffs& coeffs
 )
 {
-    const auto it = registry().find(type);
-    if (it == registry().end())
-    {
-        std::string allowed;
-        for (const auto& r : registry())
-        {
-            allowed += (allowed.empty() ? "" : " ") + r.first;
-        }
-        throw error(msg("poroModel '", type, "': allowed (", allowed, ")"));
-    }
-    return it->second(coeffs);
+    return newModel<poroModel>(registry(), "poroModel", type, coeffs);
 }
