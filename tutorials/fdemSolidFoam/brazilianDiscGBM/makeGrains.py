@@ -6,8 +6,9 @@ groups top, bottom (loading arcs) and free; plus constant/grainMaterials,
 one materials entry per grain ({ $quartz; }, the properties set in
 constant/fdemProperties).
 
-Usage: python3 makeGrains.py [h [grainSize [seed]]]   (metres; defaults
-2e-4, 1e-3, 1). Grain boundaries follow element edges, so every joint is
+Usage: python3 makeGrains.py [h [grainSize [seed [alpha]]]]   (metres;
+defaults 2e-4, 1e-3, 1; alpha: half-angle of the loading arcs [deg],
+default 10). Grain boundaries follow element edges, so every joint is
 either inside a grain (intraGrain) or between two (interGrain).
 """
 import math
@@ -19,7 +20,8 @@ import numpy as np
 h = float(sys.argv[1]) if len(sys.argv) > 1 else 2e-4
 dg = float(sys.argv[2]) if len(sys.argv) > 2 else 1e-3
 seed = int(sys.argv[3]) if len(sys.argv) > 3 else 1
-R, alpha = 5e-3, 5*math.pi/180
+alpha = (float(sys.argv[4]) if len(sys.argv) > 4 else 10)*math.pi/180
+R = 5e-3
 
 gmsh.initialize()
 gmsh.option.setNumber('General.Terminal', 0)

@@ -40,10 +40,12 @@ print(f'slope                {(P[i1]-P[i0])/(closure[i1]-closure[i0]):.4g} N/m p
 lines = open(os.path.join(case, 'constant', 'disc.msh')).read().split('$Elements')[1].split('\n')
 nEl = int(lines[1])
 edges = {}
+nTri = 0
 for l in lines[2:2 + nEl]:
     f = l.split()
     if f[1] != '2':
         continue
+    nTri += 1
     g = int(f[3])
     v = [int(x) for x in f[5:8]]
     for a, b in ((v[0], v[1]), (v[1], v[2]), (v[2], v[0])):
@@ -51,7 +53,7 @@ for l in lines[2:2 + nEl]:
 inner = [e for e in edges.values() if len(e) == 2]
 nInter = sum(1 for e in inner if e[0] != e[1])
 grains = len(set(g for e in edges.values() for g in e))
-print(f'mesh                 {nEl} elements, {grains} grains, {len(inner)} joints, '
+print(f'mesh                 {nTri} elements, {grains} grains, {len(inner)} joints, '
       f'{nInter} inter-grain ({100*nInter/len(inner):.1f} %)')
 
 files = glob.glob(os.path.join(case, 'VTK/fdemSolidCracks/*.vtu'))

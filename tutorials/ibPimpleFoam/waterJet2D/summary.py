@@ -87,6 +87,28 @@ def results(case='.'):
     r['fragments'] = int(fr[-1][1]) if fr else 1
     r['detached'] = fr[-1][2] if fr else 0.0
 
+    # Where the first broken joints are: the first cracks frame (write
+    # times) that has any: their |x| range and depth below the top
+    r['firstCracksFrame'] = None
+    files = glob.glob(os.path.join(case, 'VTK', 'fdemSolidCracks', '*.vtu'))
+    files.sort(key=lambda f: int((re.findall(r'(\d+)\.vtu$', f) or ['-1'])[0]))
+    yTop = None
+    for f in files:
+        d = read_vtu(f)
+        P = d.get('Points')
+        if not P:
+            continue
+        if yTop is None:
+            s0 = glob.glob(os.path.join(case, 'VTK', 'fdemSolid', '*_0.vtu'))
+            yTop = max(p[1] for p in read_vtu(s0[0])['Points']) if s0 else 0.0
+        ax = [abs(p[0]) for p in P]
+        dep = [yTop - p[1] for p in P]
+        r['firstCracksFrame'] = dict(time=d.get('TimeValue', [0.0])[0],
+                                     n=len(d.get('offsets', [])),
+                                     absXmin=min(ax), absXmax=max(ax),
+                                     depthMin=min(dep), depthMax=max(dep))
+        break
+
     # Where the broken joints are: midpoints of the crack lines
     r['crackXmin'] = r['crackXmax'] = r['crackDepth'] = r['crackXstd'] = 0.0
     vtu = last_cracks_vtu(case)
@@ -106,6 +128,52 @@ def results(case='.'):
             r['crackXstd'] = (sum((x - xm)**2 for x in xs)/len(xs))**0.5
             r['crackDepth'] = max(ys) - min(ys) if len(ys) > 1 else 0.0
             r['crackYmin'] = min(ys)
+
+    # Peak tension in the rock near the jet (|x| < 10 mm: away from the
+    # corners a confining side pressure loads): the largest principal
+    # stress sigma1 (tension positive) over the solid's VTK frames (the
+    # write times), its place and time, and its ratio to the rock's tensile
+    # strength ft (the margin to cracking); x spread (std) of the elements
+    # above ft/2 there
+    r.update(peakTension=0.0, peakTensionTime=0.0, peakTensionX=0.0,
+             peakTensionDepth=0.0, ft=0.0, tensionRatio=0.0, tensionXstd=0.0)
+    props = os.path.join(case, 'constant', 'fdemProperties')
+    if os.path.exists(props):
+        m = re.search(r'#include\s+"(rocks/\w+)"', open(props).read())
+        rf = os.path.join(case, 'constant', m.group(1)) if m else ''
+        if rf and os.path.exists(rf):
+            m = re.search(r'\bft\s+([-+0-9.eE]+)\s*;', open(rf).read())
+            r['ft'] = float(m.group(1)) if m else 0.0
+    xsOver = []
+    for f in glob.glob(os.path.join(case, 'VTK', 'fdemSolid', '*.vtu')):
+        d = read_vtu(f)
+        s1, P = d.get('sigma1'), d.get('Points')
+        if not s1 or not P:
+            continue
+        conn = [int(c) for c in d['connectivity']]
+        offs = [int(o) for o in d['offsets']]
+        yTop = max(p[1] for p in P)
+        t = d.get('TimeValue', [0.0])[0]
+        b = 0
+        for e, o in enumerate(offs):
+            if s1[e] > 0.5*r['ft'] > 0 or s1[e] > r['peakTension']:
+                pts = [P[i] for i in conn[b:o]]
+                x = sum(p[0] for p in pts)/len(pts)
+                if abs(x) >= 0.010:
+                    b = o
+                    continue
+                y = sum(p[1] for p in pts)/len(pts)
+                if s1[e] > 0.5*r['ft'] > 0:
+                    xsOver.append(x)
+                if s1[e] > r['peakTension']:
+                    r.update(peakTension=s1[e], peakTensionTime=t,
+                             peakTensionX=x, peakTensionDepth=yTop - y)
+            b = o
+    if r['ft'] > 0:
+        r['tensionRatio'] = r['peakTension']/r['ft']
+    if xsOver:
+        xm = sum(xsOver)/len(xsOver)
+        r['tensionXstd'] = (sum((x - xm)**2 for x in xsOver)/len(xsOver))**0.5
 
     # Peak stagnation pressure: probe 0 (axis, first fluid cell above rock)
     rho = control(case, 'rhoFluid', 1000)
@@ -155,12 +223,23 @@ def main():
     if r['firstCrackTime'] is not None:
         print(f"  first crack: {r['firstCrackMode']} at "
               f"{r['firstCrackTime']*1e6:.1f} us")
+    fc = r['firstCracksFrame']
+    if fc:
+        print(f"  first cracks frame: {fc['n']} broken joints at "
+              f"{fc['time']*1e6:.1f} us, |x| = {fc['absXmin']*1e3:.2f} .. "
+              f"{fc['absXmax']*1e3:.2f} mm, {fc['depthMin']*1e3:.2f} .. "
+              f"{fc['depthMax']*1e3:.2f} mm below the top")
     print(f"  fragments: {r['fragments']}, detached volume "
           f"{r['detached']*1e6:.4g} mm^2 (area per metre thickness in 2D)")
     if r['cracks']:
         print(f"  broken joints span x = {r['crackXmin']*1e3:.2f} .. "
               f"{r['crackXmax']*1e3:.2f} mm (std {r['crackXstd']*1e3:.2f} mm), "
               f"depth range {r['crackDepth']*1e3:.2f} mm")
+    print(f"  peak tension in the rock, |x| < 10 mm (sigma1, write times): "
+          f"{r['peakTension']/1e6:.2f} MPa = {r['tensionRatio']:.2f} ft at "
+          f"{r['peakTensionTime']*1e6:.1f} us, x = {r['peakTensionX']*1e3:.2f} mm, "
+          f"{r['peakTensionDepth']*1e3:.2f} mm below the top; elements above "
+          f"ft/2: x std {r['tensionXstd']*1e3:.2f} mm")
     print(f"  peak stagnation pressure on the rock: "
           f"{r['peakStagnation']/1e6:.2f} MPa at {r['peakStagnationTime']*1e6:.1f} us "
           f"(backPressure {r['backPressure']/1e6:g} MPa included)")
