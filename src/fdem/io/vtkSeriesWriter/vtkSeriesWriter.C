@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "vtkSeriesWriter.H"
+#include "atomicFile.H"
 
 #include <charconv>
 #include <cstdio>
@@ -55,36 +56,7 @@ std::string jsonEscape(const std::string& s)
 //- Write text to file via file.tmp and a rename: never half a file
 void writeWhole(const std::string& file, const std::string& text)
 {
-    const std::string tmp = file + ".tmp";
-    {
-        std::ofstream os(tmp, std::ios::binary);
-        if (!os)
-        {
-            throw ioError
-            (
-                ioError::where(file) + "cannot open for writing: allowed a "
-                "path in an existing, writable folder"
-            );
-        }
-        os << text;
-        os.close();
-        if (!os)
-        {
-            throw ioError
-            (
-                ioError::where(tmp) + "write failed (disk full?): allowed "
-                "a writable file system with space"
-            );
-        }
-    }
-    if (std::rename(tmp.c_str(), file.c_str()) != 0)
-    {
-        throw ioError
-        (
-            ioError::where(file) + "cannot rename " + tmp
-          + " to it: allowed a writable target"
-        );
-    }
+    writeAtomically(file, [&](std::ostream& os) { os << text; });
 }
 
 } // End anonymous namespace

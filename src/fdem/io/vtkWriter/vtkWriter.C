@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "vtkWriter.H"
+#include "atomicFile.H"
 
 #include <charconv>
 #include <cstdio>
@@ -629,49 +630,26 @@ void vtkWriter::write(const std::string& fileName) const
     }
     xml += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
 
-    const std::string tmp = fileName + ".tmp";
-    {
-        std::ofstream os(tmp, std::ios::binary);
-        if (!os)
+    writeAtomically
+    (
+        fileName,
+        [&](std::ostream& os)
         {
-            throw ioError
-            (
-                ioError::where(fileName)
-              + "cannot open for writing: allowed a path in an existing, "
-                "writable folder"
-            );
-        }
-        os.write(xml.data(), xml.size());
-        if (format_ == format::appended)
-        {
-            os << "  <AppendedData encoding=\"raw\">\n   _";
-            for (const arrayView* a : appended)
+            os.write(xml.data(), xml.size());
+            if (format_ == format::appended)
             {
-                const std::uint64_t nb = a->nBytes();
-                os.write(reinterpret_cast<const char*>(&nb), sizeof(nb));
-                os.write(static_cast<const char*>(a->data), nb);
+                os << "  <AppendedData encoding=\"raw\">\n   _";
+                for (const arrayView* a : appended)
+                {
+                    const std::uint64_t nb = a->nBytes();
+                    os.write(reinterpret_cast<const char*>(&nb), sizeof(nb));
+                    os.write(static_cast<const char*>(a->data), nb);
+                }
+                os << "\n  </AppendedData>\n";
             }
-            os << "\n  </AppendedData>\n";
+            os << "</VTKFile>\n";
         }
-        os << "</VTKFile>\n";
-        os.close();
-        if (!os)
-        {
-            throw ioError
-            (
-                ioError::where(tmp) + "write failed (disk full?): allowed "
-                "a writable file system with space"
-            );
-        }
-    }
-    if (std::rename(tmp.c_str(), fileName.c_str()) != 0)
-    {
-        throw ioError
-        (
-            ioError::where(fileName) + "cannot rename " + tmp
-          + " to it: allowed a writable target"
-        );
-    }
+    );
 }
 
 } // End namespace fdem
