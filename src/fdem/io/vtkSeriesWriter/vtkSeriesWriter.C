@@ -5,6 +5,7 @@
 
 #include "vtkSeriesWriter.H"
 #include "atomicFile.H"
+#include "xmlText.H"
 
 #include <charconv>
 #include <cstdio>
@@ -17,30 +18,7 @@ namespace fdem
 namespace
 {
 
-//- Shortest text that reads back to the same double
-std::string number(double v)
-{
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof(buf), v);
-    return std::string(buf, r.ptr);
-}
-
-std::string xmlEscape(const std::string& s)
-{
-    std::string r;
-    for (const char c : s)
-    {
-        switch (c)
-        {
-            case '&': r += "&amp;"; break;
-            case '<': r += "&lt;"; break;
-            case '>': r += "&gt;"; break;
-            case '"': r += "&quot;"; break;
-            default: r += c;
-        }
-    }
-    return r;
-}
+using xmlText::number;
 
 std::string jsonEscape(const std::string& s)
 {
@@ -138,7 +116,7 @@ void vtkSeriesWriter::update() const
     for (const auto& e : entries_)
     {
         pvd += "    <DataSet timestep=\"" + number(e.first)
-            + "\" group=\"\" part=\"0\" file=\"" + xmlEscape(e.second)
+            + "\" group=\"\" part=\"0\" file=\"" + xmlText::escape(e.second)
             + "\"/>\n";
     }
     pvd += "  </Collection>\n</VTKFile>\n";

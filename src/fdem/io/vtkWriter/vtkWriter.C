@@ -5,6 +5,7 @@
 
 #include "vtkWriter.H"
 #include "atomicFile.H"
+#include "xmlText.H"
 
 #include <charconv>
 #include <cstdio>
@@ -26,38 +27,7 @@ bool littleEndian()
 }
 
 
-std::string xmlEscape(const std::string& s)
-{
-    std::string r;
-    for (const char c : s)
-    {
-        switch (c)
-        {
-            case '&': r += "&amp;"; break;
-            case '<': r += "&lt;"; break;
-            case '>': r += "&gt;"; break;
-            case '"': r += "&quot;"; break;
-            default: r += c;
-        }
-    }
-    return r;
-}
-
-
-//- Shortest text that reads back to the same double
-void appendNumber(std::string& out, double v)
-{
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof(buf), v);
-    out.append(buf, r.ptr);
-}
-
-void appendNumber(std::string& out, long v)
-{
-    char buf[24];
-    const auto r = std::to_chars(buf, buf + sizeof(buf), v);
-    out.append(buf, r.ptr);
-}
+using xmlText::appendNumber;
 
 
 //- Base64 of a byte range, padded
@@ -553,7 +523,7 @@ void vtkWriter::write(const std::string& fileName) const
         xml += indent;
         xml += "<DataArray type=\"";
         xml += a.vtkType;
-        xml += "\" Name=\"" + xmlEscape(a.name) + "\"";
+        xml += "\" Name=\"" + xmlText::escape(a.name) + "\"";
         if (a.nComponents != 1)
         {
             xml += " NumberOfComponents=\"" + std::to_string(a.nComponents)
