@@ -152,6 +152,7 @@ Foam::solidToFluidMappings::exactOverlap::exactOverlap
     planeStart_(),
     planes_(),
     localBb_(),
+    seedCell_(),
     geometryTimeIndex_(-1),
     firstMap_(true)
 {
@@ -236,6 +237,9 @@ void Foam::solidToFluidMappings::exactOverlap::updateGeometry() const
         }
     }
     planeStart_[nCells] = label(planes_.size());
+
+    // Cell labels of another mesh are no seeds
+    seedCell_.clear();
 
     // This processor's part of the mesh
     localBb_ = boundBox(mesh_.points(), false);
@@ -359,6 +363,11 @@ Foam::solidToFluidMappings::exactOverlap::mapElements
     std::vector<label> stamp(mesh_.nCells(), -1);
     std::vector<label> queue;
     queue.reserve(64);
+
+    if (label(seedCell_.size()) != nElements)
+    {
+        seedCell_.assign(nElements, -1);
+    }
 
     label hint = -1;
     scalar deposited = 0;
@@ -572,16 +581,20 @@ Foam::solidToFluidMappings::exactOverlap::mapElements
             }
             if (K == 2) xc.z() = zMid_;
 
-            // The first walk from cell 0, as far as it takes
+            // From the element's last cell, else the previous element's,
+            // else cell 0. The walk is bounded by the mesh size only: a
+            // step costs a cell's planes, the octree's findInside (tet
+            // decomposition) hundreds of them
             label seed = -1;
-            const label maxSteps = (hint < 0 ? mesh_.nCells() : 64);
-            if (hint < 0 && mesh_.nCells() > 0)
+            const label maxSteps = mesh_.nCells();
+            label start = seedCell_[e] >= 0 ? seedCell_[e] : hint;
+            if (start < 0 && mesh_.nCells() > 0)
             {
-                hint = 0;
+                start = 0;
             }
-            if (hint >= 0)
+            if (start >= 0)
             {
-                label celli = hint;
+                label celli = start;
                 for (label step = 0; step < maxSteps; ++step)
                 {
                     label best = -1;
@@ -620,6 +633,7 @@ Foam::solidToFluidMappings::exactOverlap::mapElements
             if (seed >= 0)
             {
                 hint = seed;
+                seedCell_[e] = seed;
                 stamp[seed] = e;
                 queue.clear();
                 queue.push_back(seed);

@@ -57,8 +57,10 @@ Description
 
     Candidate cells (cellSearch):
       - walk (default): the cell holding the element's centroid, found by
-        a walk across faces from the previous element's (the first from
-        cell 0; the mesh octree where the walk leaves the mesh), then a flood fill over face
+        a walk across faces from the element's own centroid cell of the
+        last mapping (the first time from the previous element's, the
+        first element from cell 0; the mesh octree where the walk leaves
+        the mesh), then a flood fill over face
         neighbours, across only the faces whose plane cuts the element,
         from cells with a positive overlap. The pieces of a convex
         element tile it and are connected through faces, so this finds
@@ -149,6 +151,10 @@ private:
 
         //- Bounding box of this processor's mesh points
         mutable boundBox localBb_;
+
+        //- Each element's centroid cell of the last mapping (-1: none):
+        //  the start of its walk, as an element moves little in a step
+        mutable std::vector<label> seedCell_;
 
         //- Time index of the mesh the planes were made for
         mutable label geometryTimeIndex_;
