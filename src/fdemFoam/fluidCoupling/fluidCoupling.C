@@ -80,7 +80,14 @@ Foam::label Foam::fluidCoupling::findCell
             }
         }
     }
-    return mesh_.findCell(p, polyMesh::FACE_PLANES);
+    // Elsewhere: the mesh octree (CELL_TETS), not FACE_PLANES' linear
+    // search over all cells, which the dry faces (on symmetry planes, out
+    // of the fluid mesh) paid every recheck
+    if (!mesh_.bounds().contains(p))
+    {
+        return -1;
+    }
+    return mesh_.findCell(p, polyMesh::CELL_TETS);
 }
 
 
