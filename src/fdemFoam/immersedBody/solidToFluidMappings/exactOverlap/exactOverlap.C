@@ -11,6 +11,7 @@
 #include "cpuTime.H"
 #include "addToRunTimeSelectionTable.H"
 #include "simplexClip.H"
+#include "fdemProperties.H"
 
 #include <algorithm>
 #include <chrono>
@@ -149,6 +150,16 @@ Foam::solidToFluidMappings::exactOverlap::exactOverlap
 :
     solidToFluidMapping(typeName, mesh, dict),
     walk_(true),
+    remapDisplacement_
+    (
+        fdemProperties::getAboveOrDefault
+        (
+            coeffs_, "remapDisplacement", 0, 0, false
+        )
+    ),
+    elementPieces_(),
+    clippedPoints_(),
+    clippedMeasure_(),
     planeStart_(),
     planes_(),
     localBb_(),
@@ -238,8 +249,9 @@ void Foam::solidToFluidMappings::exactOverlap::updateGeometry() const
     }
     planeStart_[nCells] = label(planes_.size());
 
-    // Cell labels of another mesh are no seeds
+    // Cell labels of another mesh are no seeds, nor stored pieces
     seedCell_.clear();
+    elementPieces_.clear();
 
     // This processor's part of the mesh
     localBb_ = boundBox(mesh_.points(), false);
@@ -368,6 +380,15 @@ Foam::solidToFluidMappings::exactOverlap::mapElements
     {
         seedCell_.assign(nElements, -1);
     }
+    const bool reuse = (remapDisplacement_ > 0);
+    if (reuse && label(elementPieces_.size()) != nElements)
+    {
+        // -1: never clipped
+        elementPieces_.assign(nElements, std::vector<storedPiece>());
+        clippedPoints_.assign(points.size(), 0);
+        clippedMeasure_.assign(nElements, -1);
+    }
+    label nClipped = 0;
 
     label hint = -1;
     scalar deposited = 0;
@@ -406,6 +427,53 @@ Foam::solidToFluidMappings::exactOverlap::mapElements
         if (!(Ve > 0))
         {
             continue;
+        }
+
+        // Moved little since its last clipping: its stored pieces
+        if (reuse && clippedMeasure_[e] > 0)
+        {
+            const double* xr = &clippedPoints_[size_t(e)*nPerElement];
+            const double tol2 =
+                sqr(remapDisplacement_)
+               *std::pow(clippedMeasure_[e], 2.0/K);
+            bool still = true;
+            for (int v = 0; v < nVert && still; ++v)
+            {
+                double d2 = 0;
+                for (int d = 0; d < K; ++d)
+                {
+                    d2 += sqr(xp[v*K + d] - xr[v*K + d]);
+                }
+                still = (d2 <= tol2);
+            }
+            if (still)
+            {
+                const double scale = Ve/clippedMeasure_[e];
+                for (const storedPiece& sp : elementPieces_[e])
+                {
+                    const double vol = scale*sp.vol;
+                    alpha[sp.cell] += vol*depthFactor;
+                    vector Ui(Zero);
+                    for (int k = 0; k <= K; ++k) Ui += sp.lam[k]*u[k];
+                    Us[sp.cell] += (depthFactor*scale)*Ui;
+                    deposited += vol*depthFactor;
+                    ++nPieces;
+                }
+                continue;
+            }
+        }
+        ++nClipped;
+        std::vector<storedPiece>* record = nullptr;
+        if (reuse)
+        {
+            record = &elementPieces_[e];
+            record->clear();
+            std::copy
+            (
+                xp, xp + nPerElement,
+                clippedPoints_.begin() + size_t(e)*nPerElement
+            );
+            clippedMeasure_[e] = Ve;
         }
 
         // Not on this processor's mesh (its bounding box): nothing to do
@@ -548,6 +616,12 @@ Foam::solidToFluidMappings::exactOverlap::mapElements
 
             ++nPieces;
             collected += I.vol;
+            if (record)
+            {
+                storedPiece sp{celli, I.vol, {0, 0, 0, 0}};
+                for (int k = 0; k <= K; ++k) sp.lam[k] = I.lam[k];
+                record->push_back(sp);
+            }
             alpha[celli] += I.vol*depthFactor;
             vector Ui(Zero);
             for (int k = 0; k <= K; ++k) Ui += I.lam[k]*u[k];
@@ -674,7 +748,8 @@ Foam::solidToFluidMappings::exactOverlap::mapElements
         (
             std::chrono::steady_clock::now() - start
         ).count();
-        Info<< "exactOverlap: " << nElements << " elements, " << nPieces
+        Info<< "exactOverlap: " << nElements << " elements ("
+            << nClipped << " clipped), " << nPieces
             << " element-cell pieces in " << t << " s wall ("
             << (t > 0 ? nElements/t : 0) << " elements/s)" << endl;
     }

@@ -75,6 +75,19 @@ Description
     mappingExactOverlap: 40k triangles on 71k cells of 0.15 mm, 0.04 s
     walk, 3.7 s octree, 0.2 s sampling without its octree build).
 
+    Reuse (remapDisplacement > 0): an element whose nodes have all moved
+    less than remapDisplacement x its size (|e|^(1/dim)) since it was last
+    clipped keeps its pieces (cells, measures, barycentric integrals): the
+    measures are scaled by its current |e| over the clipped one, so the
+    volume stays conserved to round-off, and the velocity integrals are
+    taken with the current nodal velocities (exact for the stored
+    pieces). What moves to another cell is at most ~dim x
+    remapDisplacement of the element's volume (the tolerance against the
+    exact overlap; tests/cases/mappingExactOverlap measures it). A rock
+    under a jet moves microns a step against fluid cells of 0.1-0.5 mm:
+    with 0.01 almost no element is clipped again. 0 (default): every
+    element is clipped at every mapping.
+
     The base class passes volume above alphaSolid = 1 (round-off, or
     overlapping solid elements) on to face neighbours as a safety net.
     mappingStatistics::nSamples counts the element-cell pieces. The first
@@ -90,6 +103,7 @@ Usage
         exactOverlapCoeffs
         {
             cellSearch      walk;      // walk | octree
+            remapDisplacement 0;       // >= 0; e.g. 0.01: reuse pieces
         }
     }
     \endverbatim
@@ -98,6 +112,7 @@ Usage
     \table
         Property   | Description                          | Required | Default
         cellSearch | candidate cells: walk or octree      | no       | walk
+        remapDisplacement | node motion (of the element size) below which an element's pieces are reused, >= 0 | no | 0
     \endtable
 
 SourceFiles
@@ -151,6 +166,25 @@ private:
 
         //- Bounding box of this processor's mesh points
         mutable boundBox localBb_;
+
+        //- Reuse an element's pieces while its nodes moved less than this
+        //  fraction of its size (0: clip every element every mapping)
+        scalar remapDisplacement_;
+
+        //- One stored piece of an element: its cell, measure, and the
+        //  integrals of the element's barycentric coordinates over it
+        struct storedPiece
+        {
+            label cell;
+            double vol;
+            double lam[4];
+        };
+
+        //- Each element's pieces at its last clipping, the node
+        //  coordinates and the measure it had then (remapDisplacement > 0)
+        mutable std::vector<std::vector<storedPiece>> elementPieces_;
+        mutable std::vector<double> clippedPoints_;
+        mutable std::vector<double> clippedMeasure_;
 
         //- Each element's centroid cell of the last mapping (-1: none):
         //  the start of its walk, as an element moves little in a step
