@@ -680,6 +680,27 @@ fdem::jointStatus fdem::solid::jointState(const int j) const
 }
 
 
+std::array<int, 3> fdem::solid::nDamagedByMode() const
+{
+    std::array<int, 3> n{{0, 0, 0}};
+    if (jointPairState_.empty()) return n;
+    for (int j = 0; j < disc_->nJoints_; ++j)
+    {
+        if (jointBroken_[j]) continue;
+        const jointPairState* worst = nullptr;
+        for (int p = 0; p < dim_; ++p)
+        {
+            const jointPairState& st = jointPairState_[size_t(j)*dim_ + p];
+            if (st.D > 0 && (!worst || st.D > worst->D)) worst = &st;
+        }
+        if (!worst) continue;
+        const int m = int(jointLaws_[jointClass_[j]]->mode(*worst));
+        if (m >= 1 && m <= 3) ++n[m - 1];
+    }
+    return n;
+}
+
+
 double fdem::solid::jointDamage(const int j) const
 {
     if (jointBroken_[j]) return 1;

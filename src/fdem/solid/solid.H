@@ -372,6 +372,13 @@ public:
         int nShear() const { return nMode_[1]; }
         int nMixed() const { return nMode_[2]; }
 
+        //- Counts of damaged joints (past the peak strength, softening,
+        //  not broken) by the mode of their most damaged pair (tensile,
+        //  shear, mixed, by the law's modeThreshold): where the rock has
+        //  reached its strength without a crack opening yet. A loop over
+        //  the joints: for the write times, not every step
+        std::array<int, 3> nDamagedByMode() const;
+
 
     // Pore pressure
 

@@ -56,9 +56,22 @@ void Foam::functionObjects::fdemSolid::writeFileHeaders()
 
     cracksFile_ = createFile("cracks");
     OFstream& c = cracksFile_();
-    writeHeader(c, "Broken joints by failure mode (1 tensile, 2 shear, 3 mixed)");
+    writeHeader
+    (
+        c,
+        "Broken joints by failure mode (1 tensile, 2 shear, 3 mixed); damaged"
+        " joints (past the peak strength, softening, not broken) by the mode"
+        " of their most damaged pair"
+    );
     writeCommented(c, "Time");
-    for (const char* col : {"nTensile", "nShear", "nMixed", "nCracks", "mixedShare"})
+    for
+    (
+        const char* col :
+        {
+            "nTensile", "nShear", "nMixed", "nCracks", "mixedShare",
+            "nDamagedTensile", "nDamagedShear", "nDamagedMixed", "nDamaged"
+        }
+    )
     {
         writeTabbed(c, col);
     }
@@ -124,7 +137,10 @@ void Foam::functionObjects::fdemSolid::writeDatFiles()
     writeCurrentTime(c);
     c   << tab << solid_->nTensile() << tab << solid_->nShear()
         << tab << solid_->nMixed() << tab << nCracks
-        << tab << (nCracks ? scalar(solid_->nMixed())/nCracks : 0) << endl;
+        << tab << (nCracks ? scalar(solid_->nMixed())/nCracks : 0);
+    const std::array<int, 3> nDamaged = solid_->nDamagedByMode();
+    c   << tab << nDamaged[0] << tab << nDamaged[1] << tab << nDamaged[2]
+        << tab << (nDamaged[0] + nDamaged[1] + nDamaged[2]) << endl;
 
     OFstream& f = fragmentsFile_();
     writeCurrentTime(f);
@@ -343,10 +359,13 @@ bool Foam::functionObjects::fdemSolid::write()
 bool Foam::functionObjects::fdemSolid::end()
 {
     const scalar wall = clock_.elapsedTime();
+    const std::array<int, 3> nDamaged = solid_->nDamagedByMode();
     Info<< type() << ' ' << name() << ": " << nSubSteps_ << " solid steps, "
         << solid_->nTensile() << " tensile, " << solid_->nShear() << " shear, "
         << solid_->nMixed() << " mixed cracks, " << nFragments_
-        << " fragments, detached " << detachedVolume_ << nl
+        << " fragments, detached " << detachedVolume_ << "; damaged joints "
+        << nDamaged[0] << " tensile, " << nDamaged[1] << " shear, "
+        << nDamaged[2] << " mixed" << nl
         << "    wall time " << wall << " s: solid " << solidWall_;
     if (coupling_)
     {

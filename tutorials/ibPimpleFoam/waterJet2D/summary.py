@@ -66,6 +66,15 @@ def last_cracks_vtu(case):
     return read_vtu(max(files, key=key))
 
 
+def geometry(P):
+    """(up, off): the index of the coordinate that points up (2D: y, 3D:
+    z) and the distance from the jet's axis (2D: |x|, 3D: the radius of
+    the point from the z axis) of the points P."""
+    if any(abs(p[2]) > 0 for p in P):
+        return 2, lambda p: (p[0]**2 + p[1]**2)**0.5
+    return 1, lambda p: abs(p[0])
+
+
 def control(case, key, default=0.0):
     text = open(os.path.join(case, 'system', 'controlDict')).read()
     m = re.search(r'\b' + key + r'\s+([-+0-9.eE]+)\s*;', text)
@@ -78,6 +87,13 @@ def results(case='.'):
     t, nT, nS, nM, n, share = cr[-1][:6] if cr else (0, 0, 0, 0, 0, 0)
     r.update(time=t, tensile=int(nT), shear=int(nS), mixed=int(nM),
              cracks=int(n), mixedShare=share)
+    # Damaged joints (past the peak strength, softening, not broken; the
+    # columns after mixedShare, where the run wrote them)
+    dmg = cr[-1][6:10] if cr and len(cr[-1]) >= 10 else (0, 0, 0, 0)
+    r.update(damagedTensile=int(dmg[0]), damagedShear=int(dmg[1]),
+             damagedMixed=int(dmg[2]), damaged=int(dmg[3]))
+    firstD = next((row for row in cr if len(row) >= 10 and row[9] > 0), None)
+    r['firstDamageTime'] = firstD[0] if firstD else None
     first = next((row for row in cr if row[4] > 0), None)
     r['firstCrackTime'] = first[0] if first else None
     r['firstCrackMode'] = (('tensile', 'shear', 'mixed')[
@@ -98,11 +114,12 @@ def results(case='.'):
         P = d.get('Points')
         if not P:
             continue
+        up, off = geometry(P)
         if yTop is None:
             s0 = glob.glob(os.path.join(case, 'VTK', 'fdemSolid', '*_0.vtu'))
-            yTop = max(p[1] for p in read_vtu(s0[0])['Points']) if s0 else 0.0
-        ax = [abs(p[0]) for p in P]
-        dep = [yTop - p[1] for p in P]
+            yTop = max(p[up] for p in read_vtu(s0[0])['Points']) if s0 else 0.0
+        ax = [off(p) for p in P]
+        dep = [yTop - p[up] for p in P]
         r['firstCracksFrame'] = dict(time=d.get('TimeValue', [0.0])[0],
                                      n=len(d.get('offsets', [])),
                                      absXmin=min(ax), absXmax=max(ax),
@@ -121,15 +138,16 @@ def results(case='.'):
             mids.append(tuple(sum(p[k] for p in pts)/len(pts) for k in range(3)))
             s = e
         if mids:
-            xs = [m[0] for m in mids]
-            ys = [m[1] for m in mids]
+            up, off = geometry(mids)
+            xs = [m[0] if up == 1 else off(m) for m in mids]
+            ys = [m[up] for m in mids]
             xm = sum(xs)/len(xs)
             r['crackXmin'], r['crackXmax'] = min(xs), max(xs)
             r['crackXstd'] = (sum((x - xm)**2 for x in xs)/len(xs))**0.5
             r['crackDepth'] = max(ys) - min(ys) if len(ys) > 1 else 0.0
             r['crackYmin'] = min(ys)
 
-    # Peak tension in the rock near the jet (|x| < 10 mm: away from the
+    # Peak tension in the rock near the jet (|x| < 10 mm, 3D r < 10 mm: away from the
     # corners a confining side pressure loads): the largest principal
     # stress sigma1 (tension positive) over the solid's VTK frames (the
     # write times), its place and time, and its ratio to the rock's tensile
@@ -152,17 +170,20 @@ def results(case='.'):
             continue
         conn = [int(c) for c in d['connectivity']]
         offs = [int(o) for o in d['offsets']]
-        yTop = max(p[1] for p in P)
+        up, off = geometry(P)
+        r['offAxis'] = 'x' if up == 1 else 'r'
+        yTop = max(p[up] for p in P)
         t = d.get('TimeValue', [0.0])[0]
         b = 0
         for e, o in enumerate(offs):
             if s1[e] > 0.5*r['ft'] > 0 or s1[e] > r['peakTension']:
                 pts = [P[i] for i in conn[b:o]]
-                x = sum(p[0] for p in pts)/len(pts)
+                c = [sum(p[k] for p in pts)/len(pts) for k in range(3)]
+                x = c[0] if up == 1 else off(c)
                 if abs(x) >= 0.010:
                     b = o
                     continue
-                y = sum(p[1] for p in pts)/len(pts)
+                y = c[up]
                 if s1[e] > 0.5*r['ft'] > 0:
                     xsOver.append(x)
                 if s1[e] > r['peakTension']:
@@ -213,6 +234,9 @@ def main():
     case = sys.argv[1] if len(sys.argv) > 1 else '.'
     r = results(case)
     n = max(r['cracks'], 1)
+    a = r.get('offAxis', 'x')
+    ax = '|x|' if a == 'x' else 'r'
+
     print(f"Water jet on rock: {os.path.basename(os.path.abspath(case))}, "
           f"t = {r['time']*1e6:.1f} us")
     print(f"  cracks (broken joints): {r['cracks']}: tensile {r['tensile']} "
@@ -220,26 +244,38 @@ def main():
           f"({100*r['shear']/n:.0f} %), mixed {r['mixed']} "
           f"({100*r['mixed']/n:.0f} %)")
     print(f"  mixed-mode share: {100*r['mixedShare']:.1f} %")
+    nd = max(r['damaged'], 1)
+    print(f"  damaged joints (past the peak strength, not broken): "
+          f"{r['damaged']}: tensile {r['damagedTensile']} "
+          f"({100*r['damagedTensile']/nd:.0f} %), shear {r['damagedShear']} "
+          f"({100*r['damagedShear']/nd:.0f} %), mixed {r['damagedMixed']} "
+          f"({100*r['damagedMixed']/nd:.0f} %)"
+          + (f"; first at {r['firstDamageTime']*1e6:.1f} us"
+             if r['firstDamageTime'] is not None else ""))
     if r['firstCrackTime'] is not None:
         print(f"  first crack: {r['firstCrackMode']} at "
               f"{r['firstCrackTime']*1e6:.1f} us")
     fc = r['firstCracksFrame']
     if fc:
         print(f"  first cracks frame: {fc['n']} broken joints at "
-              f"{fc['time']*1e6:.1f} us, |x| = {fc['absXmin']*1e3:.2f} .. "
+              f"{fc['time']*1e6:.1f} us, {ax} = {fc['absXmin']*1e3:.2f} .. "
               f"{fc['absXmax']*1e3:.2f} mm, {fc['depthMin']*1e3:.2f} .. "
               f"{fc['depthMax']*1e3:.2f} mm below the top")
-    print(f"  fragments: {r['fragments']}, detached volume "
-          f"{r['detached']*1e6:.4g} mm^2 (area per metre thickness in 2D)")
+    if a == 'x':
+        print(f"  fragments: {r['fragments']}, detached volume "
+              f"{r['detached']*1e6:.4g} mm^2 (area per metre thickness in 2D)")
+    else:
+        print(f"  fragments: {r['fragments']}, detached volume "
+              f"{r['detached']*1e9:.4g} mm^3")
     if r['cracks']:
-        print(f"  broken joints span x = {r['crackXmin']*1e3:.2f} .. "
+        print(f"  broken joints span {a} = {r['crackXmin']*1e3:.2f} .. "
               f"{r['crackXmax']*1e3:.2f} mm (std {r['crackXstd']*1e3:.2f} mm), "
               f"depth range {r['crackDepth']*1e3:.2f} mm")
-    print(f"  peak tension in the rock, |x| < 10 mm (sigma1, write times): "
+    print(f"  peak tension in the rock, {ax} < 10 mm (sigma1, write times): "
           f"{r['peakTension']/1e6:.2f} MPa = {r['tensionRatio']:.2f} ft at "
-          f"{r['peakTensionTime']*1e6:.1f} us, x = {r['peakTensionX']*1e3:.2f} mm, "
+          f"{r['peakTensionTime']*1e6:.1f} us, {a} = {r['peakTensionX']*1e3:.2f} mm, "
           f"{r['peakTensionDepth']*1e3:.2f} mm below the top; elements above "
-          f"ft/2: x std {r['tensionXstd']*1e3:.2f} mm")
+          f"ft/2: {a} std {r['tensionXstd']*1e3:.2f} mm")
     print(f"  peak stagnation pressure on the rock: "
           f"{r['peakStagnation']/1e6:.2f} MPa at {r['peakStagnationTime']*1e6:.1f} us "
           f"(backPressure {r['backPressure']/1e6:g} MPa included)")

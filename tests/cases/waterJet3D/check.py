@@ -1,0 +1,91 @@
+"""waterJet3D: the soundness of the 3D coupled run, the exactOverlap reuse
+against the exact mapping, and what the 3D model shows of the report's
+trends (3.4.2, 3.4.3), from each run's summary (summary.py results()).
+
+Runs (Alltest): Gildehaus sandstone and Icelandic basalt to 65 us (the
+peak stagnation pressure at ~60 us), fluid 0.25 mm in the jet box, rock
+0.5 mm under the jet; Gildehaus to 5 us with remapDisplacement 0 (exact)
+and 0.01 (the tutorial's).
+
+- <rock>ReachedEnd: each run reached its endTime;
+- stagnation: the peak stagnation pressure on the rock (axis probe) within
+  25 % of rho Umax^2/2 = 51.2 MPa: the jet's core (Umax 320 m/s) is
+  intact at 3 nozzle diameters; the tolerance is the mesh's (4 cells per
+  nozzle radius: the inlet's face centres carry at most 310 m/s and the
+  core diffuses over the 6 mm; README.md: 41.8 MPa = 0.82 on the
+  tutorial's mesh);
+- solidQuiet: the solid's energy balance within 5 % of the external work;
+- alphaSolidConserved: the mapped solid volume matches the solid's to 1e-6
+  at every step (the reuse scales each element's pieces to its current
+  volume: conservation holds to round-off);
+- remapAlpha: alphaSolid with reuse within dim x remapDisplacement = 0.03
+  of the exact mapping's in every cell at 5 us;
+- remapForce: the fluid force on the rock (coupling.dat) with reuse within
+  1e-3 of the exact mapping's at 5 us;
+- gildehausNearest: Gildehaus' peak sigma1/ft above basalt's (the report:
+  Gildehaus cracks, basalt does not);
+- basaltBelowFt: basalt's peak sigma1 stays below its ft;
+- basaltIntact: basalt has no broken joint.
+Not checked: the report's crack counts (in the 3D model no joint breaks
+either) and whether Gildehaus' sigma1 exceeds ft: the peak tension beside
+the stagnation zone is not mesh-converged (0.83 ft with 0.5 mm elements
+under the jet here, 1.67 ft with the tutorial's 0.3 mm: README.md, "What
+the runs show").
+"""
+import os
+import sys
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', '..', 'lib'))
+from foamCase import checks, read_internal_field
+
+run = sys.argv[1]
+sys.path.insert(0, os.path.join(os.environ['FOAM_TUTORIALS'], 'ibPimpleFoam',
+                                'waterJet2D'))
+from summary import results, table
+
+c = checks('waterJet3D')
+r = {rock: results(os.path.join(run, rock)) for rock in ('gildehaus', 'basalt')}
+for rock, v in r.items():
+    print(f"    {rock}: {v['cracks']} cracks, {v['damaged']} damaged joints "
+          f"({v['damagedTensile']} tensile, {v['damagedShear']} shear, "
+          f"{v['damagedMixed']} mixed), peak sigma1 {v['peakTension']/1e6:.2f} MPa "
+          f"= {v['tensionRatio']:.2f} ft at {v['peakTensionTime']*1e6:.0f} us, "
+          f"r {v['peakTensionX']*1e3:.2f} mm; peak stagnation "
+          f"{v['peakStagnation']/1e6:.1f} MPa, wall {v['wall']:.0f} s")
+
+for rock, v in r.items():
+    c.true(f'{rock}ReachedEnd', v['time'] >= 0.995*6.5e-5,
+           f"solid time {v['time']*1e6:.2f} us vs endTime 65 us")
+g, b = r['gildehaus'], r['basalt']
+c.close('stagnation', g['peakStagnation'], 0.5*1000*320**2, 0.25, unit=' Pa')
+
+worst = worstMap = 0.0
+for rock in r:
+    e = table(os.path.join(run, rock), 'energy.dat')[-1]
+    worst = max(worst, abs(e[5])/max(abs(e[4]), 1e-30))
+    for row in table(os.path.join(run, rock), 'coupling.dat'):
+        worstMap = max(worstMap, abs(row[7]))
+c.true('solidQuiet', worst <= 0.05,
+       f"max |energy balance|/external work = {worst:.3g} (tol 0.05)")
+c.true('alphaSolidConserved', worstMap <= 1e-6,
+       f"max |mapped - solid volume|/solid volume over the steps = "
+       f"{worstMap:.3g} (tol 1e-6)")
+
+exact, reuse = (os.path.join(run, 'remap' + m) for m in ('0', '0.01'))
+aE = read_internal_field(os.path.join(exact, '5e-06', 'alphaSolid'))
+aR = read_internal_field(os.path.join(reuse, '5e-06', 'alphaSolid'))
+dev = max(abs(x - y) for x, y in zip(aE, aR))
+c.true('remapAlpha', len(aE) == len(aR) and dev <= 0.03,
+       f"max |alpha(reuse) - alpha(exact)| at 5 us = {dev:.3g} (tol 3 x 0.01)")
+fE, fR = (table(d, 'coupling.dat')[-1] for d in (exact, reuse))
+mag = lambda row: (row[2]**2 + row[3]**2 + row[4]**2)**0.5
+dF = ((fE[2] - fR[2])**2 + (fE[3] - fR[3])**2 + (fE[4] - fR[4])**2)**0.5
+c.true('remapForce', dF <= 1e-3*mag(fE),
+       f"|F(reuse) - F(exact)|/|F(exact)| at 5 us = {dF/mag(fE):.3g} (tol 1e-3)")
+
+c.true('gildehausNearest', g['tensionRatio'] > b['tensionRatio'],
+       f"sigma1/ft: Gildehaus {g['tensionRatio']:.3f}, basalt "
+       f"{b['tensionRatio']:.3f} (need Gildehaus larger)")
+c.true('basaltBelowFt', b['tensionRatio'] < 1,
+       f"basalt peak sigma1/ft = {b['tensionRatio']:.3f} (need < 1)")
+c.true('basaltIntact', b['cracks'] == 0, f"basalt {b['cracks']} cracks (need 0)")
+c.exit()
