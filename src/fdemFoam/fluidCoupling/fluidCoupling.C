@@ -14,7 +14,6 @@ Foam::fluidCoupling::fluidCoupling(const fvMesh& mesh, const dictionary& dict)
     rhoFluid_(fdemProperties::getAboveOrDefault(dict, "rhoFluid", 1000, 0)),
     backPressure_(dict.getOrDefault<scalar>("backPressure", 0)),
     minPressure_(dict.getOrDefault<scalar>("minPressure", -1e5)),
-    linearPressure_(true),
     addedMassCoeff_
     (
         fdemProperties::getAboveOrDefault(dict, "addedMassCoeff", 1, 0, false)
@@ -37,21 +36,6 @@ Foam::fluidCoupling::fluidCoupling(const fvMesh& mesh, const dictionary& dict)
         mappingDict = dict.subDict("mapping");
     }
     mapping_ = solidToFluidMapping::New(mesh_, mappingDict);
-
-    const word reconstruction
-    (
-        dict.getOrDefault<word>("pressureReconstruction", "linear")
-    );
-    if (reconstruction == "cell")
-    {
-        linearPressure_ = false;
-    }
-    else if (reconstruction != "linear")
-    {
-        FatalIOErrorInFunction(dict)
-            << "entry 'pressureReconstruction' = " << reconstruction << " in "
-            << dict.name() << ": allowed linear, cell" << exit(FatalIOError);
-    }
 
     if (mapInterval_ < 1)
     {
@@ -113,7 +97,6 @@ void Foam::fluidCoupling::addFaceForce
     const int* nodes,
     const vector& S,
     const volScalarField& p,
-    const volVectorField* gradP,
     const volTensorField& gradU,
     const volScalarField& alpha,
     const scalar nu,
@@ -174,20 +157,8 @@ void Foam::fluidCoupling::addFaceForce
         return;
     }
 
-    scalar pFace = p[sampleCell];
-    if (gradP)
-    {
-        // To the face centre, within the values around the sample cell
-        const vector d = c - mesh_.C()[sampleCell];
-        scalar lo = pFace, hi = pFace;
-        for (const label nbr : mesh_.cellCells()[sampleCell])
-        {
-            lo = min(lo, p[nbr]);
-            hi = max(hi, p[nbr]);
-        }
-        pFace = min(max(pFace + ((*gradP)[sampleCell] & d), lo), hi);
-    }
-    const scalar pAbs = max(rhoFluid_*pFace + backPressure_, minPressure_);
+    const scalar pAbs =
+        max(rhoFluid_*p[sampleCell] + backPressure_, minPressure_);
     const tensor& G = gradU[sampleCell];
     vector t = -pAbs*n + rhoFluid_*nu*((G + G.T()) & n);
     if (dim == 2)
@@ -248,12 +219,6 @@ void Foam::fluidCoupling::applyFluidForces(fdem::solid& solid)
     const volVectorField& U = mesh_.lookupObject<volVectorField>(UName_);
     const volScalarField& alpha = mesh_.lookupObject<volScalarField>("alphaSolid");
     const volTensorField gradU(fvc::grad(U));
-    tmp<volVectorField> tgradP;
-    if (linearPressure_)
-    {
-        tgradP = fvc::grad(p);
-    }
-    const volVectorField* gradP = linearPressure_ ? &tgradP() : nullptr;
 
     // Laminar viscosity: the viscous traction is a small part of the load
     // of a jet, the pressure the main one
@@ -284,7 +249,7 @@ void Foam::fluidCoupling::applyFluidForces(fdem::solid& solid)
         addFaceForce
         (
             solid, facets[i].data(), vector(S[0], S[1], S[2]),
-            p, gradP, gradU, alpha, nu, sampleCell_[i], skip_[i]
+            p, gradU, alpha, nu, sampleCell_[i], skip_[i]
         );
     }
 
@@ -333,7 +298,7 @@ void Foam::fluidCoupling::applyFluidForces(fdem::solid& solid)
             }
             addFaceForce
             (
-                solid, nodes, S, p, gradP, gradU, alpha, nu, sampleCell_[face],
+                solid, nodes, S, p, gradU, alpha, nu, sampleCell_[face],
                 skip_[face]
             );
             ++face;

@@ -15,15 +15,7 @@ Description
 
        (p kinematic, n the face's outward normal) is sampled half a fluid
        cell outside the face and applied as nodal forces, t A / dim on each
-       of the face's nodes, held over the solid's sub-steps. The pressure
-       is the sample cell's, reconstructed linearly to the face centre
-       (pressureReconstruction linear: p_c + grad(p)_c.(x_f - x_c), kept
-       within the cell's and its face neighbours' values): a cell-wise
-       constant pressure loads the rock in steps of the cell size, and
-       each step of the load is a stress concentration at the surface that
-       a rock mesh finer than the fluid's resolves (a strip load's step
-       gives a logarithmic singularity); the reconstruction makes the load
-       follow the pressure's slope instead. A face whose
+       of the face's nodes, held over the solid's sub-steps. A face whose
        sample point is not in the fluid mesh, or lies in solid (alphaSolid
        >= 0.5: a closed crack, a face against another fragment), is not
        wetted and gets nothing; so fluid reaches open cracks and pores but
@@ -56,8 +48,7 @@ Usage
         fluidForces  | apply the fluid traction to the solid | no     | yes
         p            | kinematic pressure field name       | no       | p
         U            | velocity field name                 | no       | U
-        mapping      | solidToFluidMapping dictionary      | no       | { model exactOverlap; }
-        pressureReconstruction | pressure on a face: linear (the sample cell's, reconstructed to the face) or cell (the sample cell's value) | no | linear
+        mapping      | solidToFluidMapping dictionary      | no       | { model sampling; }
         mapInterval  | map every N-th step, and whenever joints broke since the last map (the mapping can cost more than the solid: rock moves microns per step) | no | 1
     \endtable
 
@@ -98,9 +89,6 @@ class fluidCoupling
 
         //- Cavitation: lowest pressure on the solid [Pa, gauge]
         scalar minPressure_;
-
-        //- Reconstruct the pressure linearly to the face (else the cell's)
-        bool linearPressure_;
 
         //- Added-mass coefficient of detached fragments
         scalar addedMassCoeff_;
@@ -149,7 +137,6 @@ class fluidCoupling
             const int* nodes,
             const vector& S,
             const volScalarField& p,
-            const volVectorField* gradP,
             const volTensorField& gradU,
             const volScalarField& alpha,
             const scalar nu,
