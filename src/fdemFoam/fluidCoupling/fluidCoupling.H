@@ -48,7 +48,7 @@ Usage
         fluidForces  | apply the fluid traction to the solid | no     | yes
         p            | kinematic pressure field name       | no       | p
         U            | velocity field name                 | no       | U
-        mapping      | solidToFluidMapping dictionary      | no       | { model sampling; }
+        mapping      | solidToFluidMapping dictionary      | no       | { model exactOverlap; }
         mapInterval  | map every N-th step, and whenever joints broke since the last map (the mapping can cost more than the solid: rock moves microns per step) | no | 1
     \endtable
 

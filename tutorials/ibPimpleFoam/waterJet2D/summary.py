@@ -75,6 +75,52 @@ def geometry(P):
     return 1, lambda p: abs(p[0])
 
 
+def recovered_sigma1(d, up, off, rMax=0.010):
+    """Peak sigma1 of the stress recovered at the mesh's vertices (the
+    volume-weighted mean of the stress tensors of the elements that share
+    a vertex; the elements own their nodes, which coincide to the
+    displacement there) within rMax of the axis: (sigma1, off, depth
+    below the top). The elements' own peak samples their scatter (one
+    element, mesh-dependent in 3D: waterJet3D/README.md); the recovered
+    one converges with the mesh."""
+    import numpy as np
+    P = np.array(d['Points'])
+    S = np.array(d['stress'])
+    offs = np.array([int(o) for o in d['offsets']])
+    nv = int(offs[0])
+    conn = np.array([int(c) for c in d['connectivity']]).reshape(-1, nv)
+    X = P[conn]
+    if nv == 4:
+        V = np.abs(np.einsum('ij,ij->i', np.cross(X[:, 1] - X[:, 0],
+                                                   X[:, 2] - X[:, 0]),
+                             X[:, 3] - X[:, 0]))/6
+    else:
+        a, b = X[:, 1] - X[:, 0], X[:, 2] - X[:, 0]
+        V = np.abs(a[:, 0]*b[:, 1] - a[:, 1]*b[:, 0])/2
+    vertex = np.unique(np.round(P/1e-7).astype(np.int64), axis=0,
+                       return_inverse=True)[1].ravel()
+    n = vertex.max() + 1
+    acc, w, X0 = np.zeros((n, 9)), np.zeros(n), np.zeros((n, 3))
+    for k in range(nv):
+        np.add.at(acc, vertex[conn[:, k]], S*V[:, None])
+        np.add.at(w, vertex[conn[:, k]], V)
+    np.add.at(X0, vertex, P)
+    X0 /= np.bincount(vertex, minlength=n)[:, None]
+    T = (acc/w[:, None]).reshape(-1, 3, 3)
+    T = 0.5*(T + T.transpose(0, 2, 1))
+    if nv == 3:
+        s1 = np.linalg.eigvalsh(T[:, :2, :2])[:, -1]
+    else:
+        s1 = np.linalg.eigvalsh(T)[:, -1]
+    dist = np.array([off(x) for x in X0])
+    near = np.where(dist < rMax)[0]
+    if len(near) == 0:
+        return 0.0, 0.0, 0.0
+    i = near[np.argmax(s1[near])]
+    return float(s1[i]), float(X0[i, 0] if up == 1 else dist[i]), \
+        float(X0[:, up].max() - X0[i, up])
+
+
 def control(case, key, default=0.0):
     text = open(os.path.join(case, 'system', 'controlDict')).read()
     m = re.search(r'\b' + key + r'\s+([-+0-9.eE]+)\s*;', text)
@@ -163,11 +209,21 @@ def results(case='.'):
             m = re.search(r'\bft\s+([-+0-9.eE]+)\s*;', open(rf).read())
             r['ft'] = float(m.group(1)) if m else 0.0
     xsOver = []
+    r.update(recoveredTension=0.0, recoveredTensionTime=0.0,
+             recoveredTensionX=0.0, recoveredTensionDepth=0.0,
+             recoveredRatio=0.0)
     for f in glob.glob(os.path.join(case, 'VTK', 'fdemSolid', '*.vtu')):
         d = read_vtu(f)
         s1, P = d.get('sigma1'), d.get('Points')
         if not s1 or not P:
             continue
+        if d.get('stress'):
+            upR, offR = geometry(P)
+            sr, xr, dr = recovered_sigma1(d, upR, offR)
+            if sr > r['recoveredTension']:
+                r.update(recoveredTension=sr,
+                         recoveredTensionTime=d.get('TimeValue', [0.0])[0],
+                         recoveredTensionX=xr, recoveredTensionDepth=dr)
         conn = [int(c) for c in d['connectivity']]
         offs = [int(o) for o in d['offsets']]
         up, off = geometry(P)
@@ -192,6 +248,7 @@ def results(case='.'):
             b = o
     if r['ft'] > 0:
         r['tensionRatio'] = r['peakTension']/r['ft']
+        r['recoveredRatio'] = r['recoveredTension']/r['ft']
     if xsOver:
         xm = sum(xsOver)/len(xsOver)
         r['tensionXstd'] = (sum((x - xm)**2 for x in xsOver)/len(xsOver))**0.5
@@ -276,6 +333,11 @@ def main():
           f"{r['peakTensionTime']*1e6:.1f} us, {a} = {r['peakTensionX']*1e3:.2f} mm, "
           f"{r['peakTensionDepth']*1e3:.2f} mm below the top; elements above "
           f"ft/2: {a} std {r['tensionXstd']*1e3:.2f} mm")
+    print(f"  peak tension recovered at the vertices, {ax} < 10 mm: "
+          f"{r['recoveredTension']/1e6:.2f} MPa = {r['recoveredRatio']:.2f} ft at "
+          f"{r['recoveredTensionTime']*1e6:.1f} us, {a} = "
+          f"{r['recoveredTensionX']*1e3:.2f} mm, "
+          f"{r['recoveredTensionDepth']*1e3:.2f} mm below the top")
     print(f"  peak stagnation pressure on the rock: "
           f"{r['peakStagnation']/1e6:.2f} MPa at {r['peakStagnationTime']*1e6:.1f} us "
           f"(backPressure {r['backPressure']/1e6:g} MPa included)")
