@@ -23,13 +23,17 @@ and 0.01 (the tutorial's).
 - remapForce: the fluid force on the rock (coupling.dat) with reuse within
   1e-3 of the exact mapping's at 5 us;
 - gildehausNearest: Gildehaus' peak sigma1/ft above basalt's (the report:
-  Gildehaus cracks, basalt does not);
-- basaltBelowFt: basalt's peak sigma1 stays below its ft;
-- basaltIntact: basalt has no broken joint.
-Not checked: the report's crack counts (in the 3D model no joint breaks
-either) and whether Gildehaus' sigma1 exceeds ft: the peak tension beside
-the stagnation zone is not mesh-converged (0.83 ft with 0.5 mm elements
-under the jet here, 1.67 ft with the tutorial's 0.3 mm: README.md, "What
+  Gildehaus cracks, basalt does not); sigma1 of the stress recovered at
+  the mesh's vertices (summary.py), which converges with the rock mesh
+  (0.63 ft for Gildehaus with 0.5 and 0.3 mm tetrahedra under the jet),
+  not the largest element's, which samples the elements' scatter (0.83
+  and 1.67 ft);
+- basaltBelowFt: basalt's recovered peak sigma1 stays below its ft;
+- basaltIntact: basalt has no broken joint;
+- badRemapRefused: remapDisplacement -0.5 is refused (non-zero exit, a
+  FatalIOError naming the entry, the value and what is allowed).
+Not checked: the report's crack counts (in the 3D model no joint breaks,
+and Gildehaus' recovered peak tension stays at 0.63 ft: README.md, "What
 the runs show").
 """
 import os
@@ -49,7 +53,9 @@ for rock, v in r.items():
           f"({v['damagedTensile']} tensile, {v['damagedShear']} shear, "
           f"{v['damagedMixed']} mixed), peak sigma1 {v['peakTension']/1e6:.2f} MPa "
           f"= {v['tensionRatio']:.2f} ft at {v['peakTensionTime']*1e6:.0f} us, "
-          f"r {v['peakTensionX']*1e3:.2f} mm; peak stagnation "
+          f"r {v['peakTensionX']*1e3:.2f} mm; recovered "
+          f"{v['recoveredTension']/1e6:.2f} MPa = {v['recoveredRatio']:.2f} ft; "
+          f"peak stagnation "
           f"{v['peakStagnation']/1e6:.1f} MPa, wall {v['wall']:.0f} s")
 
 for rock, v in r.items():
@@ -82,10 +88,17 @@ dF = ((fE[2] - fR[2])**2 + (fE[3] - fR[3])**2 + (fE[4] - fR[4])**2)**0.5
 c.true('remapForce', dF <= 1e-3*mag(fE),
        f"|F(reuse) - F(exact)|/|F(exact)| at 5 us = {dF/mag(fE):.3g} (tol 1e-3)")
 
-c.true('gildehausNearest', g['tensionRatio'] > b['tensionRatio'],
-       f"sigma1/ft: Gildehaus {g['tensionRatio']:.3f}, basalt "
-       f"{b['tensionRatio']:.3f} (need Gildehaus larger)")
-c.true('basaltBelowFt', b['tensionRatio'] < 1,
-       f"basalt peak sigma1/ft = {b['tensionRatio']:.3f} (need < 1)")
+c.true('gildehausNearest', g['recoveredRatio'] > b['recoveredRatio'],
+       f"recovered sigma1/ft: Gildehaus {g['recoveredRatio']:.3f}, basalt "
+       f"{b['recoveredRatio']:.3f} (need Gildehaus larger)")
+c.true('basaltBelowFt', 0 < b['recoveredRatio'] < 1,
+       f"basalt recovered peak sigma1/ft = {b['recoveredRatio']:.3f} (need < 1)")
 c.true('basaltIntact', b['cracks'] == 0, f"basalt {b['cracks']} cracks (need 0)")
+for name, text in (('badRemap', ("'remapDisplacement' = -0.5", 'allowed >= 0')),):
+    bad = os.path.join(run, name)
+    status = int(open(os.path.join(bad, 'exitStatus')).read())
+    log = open(os.path.join(bad, 'log.ibPimpleFoam')).read()
+    ok = status != 0 and 'FOAM FATAL IO ERROR' in log and all(t in log for t in text)
+    c.true(name + 'Refused', ok,
+           f"exit status {status}; FatalIOError names entry, value, allowed: {ok}")
 c.exit()
