@@ -13,7 +13,8 @@ summary.py takes it for the water jets' margins.
   10 a x 10 a, not a half-space: a few % of p at z = 4 a);
 - surfaceTension: the mean sigma_rr of the top vertices with 2 a < r <
   3 a within 15 % of the mean of Boussinesq's at the same vertices (the
-  vertices scatter by ~0.2 MPa, 0.02 p, each; measured 4.5 %);
+  vertices scatter by ~0.2 MPa, 0.02 p, each; measured 7.1 % at 20 us, 4.5 %
+  at 40 us);
 - static: kinetic energy below 1e-3 of the elastic at the end.
 Printed, not asserted: the same mean over 1.2 a < r < 1.5 a, next to the
 load's rim, where the recovered stress falls short of the (steep)
