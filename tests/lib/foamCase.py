@@ -33,6 +33,21 @@ def read_internal_field(path):
     return vals
 
 
+def dat_rows(path):
+    """Rows of a function object's .dat table (writeFile format: comment
+    header whose last '# Time ...' line names the columns) as dicts keyed
+    by those names."""
+    names, rows = None, []
+    for line in open(path):
+        if line.startswith('#'):
+            p = line[1:].split()
+            if p and p[0] == 'Time':
+                names = p
+        elif line.strip():
+            rows.append(dict(zip(names, [float(v) for v in line.split()])))
+    return rows
+
+
 def last_match(path, pattern):
     """Last float captured by pattern (one group) in a log file."""
     found = re.findall(pattern, open(path).read())

@@ -17,7 +17,7 @@ import re
 import subprocess
 import sys
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', '..', 'lib'))
-from foamCase import checks
+from foamCase import checks, dat_rows
 
 run = sys.argv[1]
 case = os.path.join(run, 'disc')
@@ -33,24 +33,14 @@ if not m:
 else:
     c.close('centreStress', float(m.group(1)), float(m.group(2)), 0.05, unit=' MPa')
 
-def last_row(path):
-    names, row = None, None
-    for line in open(path):
-        if line.startswith('#'):
-            p = line[1:].split()
-            if p and p[0] == 'Time':
-                names = p
-        elif line.strip():
-            row = [float(v) for v in line.split()]
-    return dict(zip(names, row))
 
-loads = last_row(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*/loads.dat'))[0])
+loads = dat_rows(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*/loads.dat'))[0])[-1]
 P = -loads['top_Fy']
 c.true('reactionBalance', abs(loads['top_Fy'] + loads['bottom_Fy']) <= 0.05 * P,
        f'top {loads["top_Fy"]:.5g} N/m, bottom {loads["bottom_Fy"]:.5g} N/m '
        f'(|sum| <= 5 % of {P:.5g})')
 
-energy = last_row(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*/energy.dat'))[0])
+energy = dat_rows(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*/energy.dat'))[0])[-1]
 c.true('energyBalance', abs(energy['balance']) <= 0.01 * abs(energy['external']),
        f'kinetic + elastic + dissipated - external = {energy["balance"]:.3g} J '
        f'vs external work {energy["external"]:.4g} J (tol 1 %)')

@@ -15,22 +15,13 @@ import glob
 import os
 import sys
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', '..', 'lib'))
-from foamCase import checks
+from foamCase import checks, dat_rows
 
 run = sys.argv[1]
 c = checks('jetOnSolid')
 
 def table(name):
-    f = glob.glob(os.path.join(run, 'postProcessing/fdemSolid/*', name))[0]
-    names, rows = None, []
-    for line in open(f):
-        if line.startswith('#'):
-            p = line[1:].split()
-            if p and p[0] == 'Time':
-                names = p
-        elif line.strip():
-            rows.append(dict(zip(names, [float(v) for v in line.split()])))
-    return rows
+    return dat_rows(glob.glob(os.path.join(run, 'postProcessing/fdemSolid/*', name))[0])
 
 cp = table('coupling.dat')
 tail = cp[2 * len(cp) // 3:]

@@ -26,7 +26,7 @@ import re
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', '..', 'lib'))
-from foamCase import checks
+from foamCase import checks, dat_rows
 
 case = sys.argv[1]
 c = checks('ucsFracture')
@@ -51,22 +51,10 @@ print(f'    (continuum Mohr-Coulomb 2c cos(phi)/(1 - sin(phi)) = {mc:.4g} MPa; '
 c.true('postPeak', end < 20, f'stress at the end {end:.3g} % of the peak (< 20 %)')
 
 
-def rows(path):
-    names, out = None, []
-    for line in open(path):
-        if line.startswith('#'):
-            p = line[1:].split()
-            if p and p[0] == 'Time':
-                names = p
-        elif line.strip():
-            out.append(dict(zip(names, [float(v) for v in line.split()])))
-    return out
-
-
 pp = glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*'))[0]
-loads = rows(os.path.join(pp, 'loads.dat'))
+loads = dat_rows(os.path.join(pp, 'loads.dat'))
 tPeak = max(loads, key=lambda r: -r['top_Fy'])['Time']
-en = rows(os.path.join(pp, 'energy.dat'))
+en = dat_rows(os.path.join(pp, 'energy.dat'))
 atPeak = min(en, key=lambda r: abs(r['Time'] - tPeak))
 c.true('energyBalancePrePeak', abs(atPeak['balance']) <= 0.01*abs(atPeak['external']),
        f'at the peak (t = {tPeak:.4g} s): balance {atPeak["balance"]:.3g} J vs external '

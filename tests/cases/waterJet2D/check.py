@@ -42,7 +42,8 @@ from foamCase import checks
 
 run = sys.argv[1]
 sys.path.insert(0, os.path.join(run, 'gildehaus'))
-from summary import results, table
+from summary import results
+from jetChecks import reached_end, energy_balance, worst_mapping_error
 
 c = checks('waterJet2D')
 r = {rock: results(os.path.join(run, rock))
@@ -66,15 +67,9 @@ c.true('gildehausOverFt', g['tensionRatio'] > 1,
 # Dortmund vs basalt is printed above, not checked: the model ranks basalt
 # (sigma1/ft 0.94) above Dortmund (0.77), against the report (README.md)
 endTime = float(os.environ.get('endTime', '1.2e-4'))
-for rock, v in r.items():
-    c.true(f'{rock}ReachedEnd', v['time'] >= 0.995*endTime,
-           f"solid time {v['time']*1e6:.2f} us vs endTime {endTime*1e6:.2f} us")
-worst = worstMap = 0.0
-for rock in r:
-    e = table(os.path.join(run, rock), 'energy.dat')[-1]
-    worst = max(worst, abs(e[5])/max(abs(e[4]), 1e-30))
-    for row in table(os.path.join(run, rock), 'coupling.dat'):
-        worstMap = max(worstMap, abs(row[7]))
+reached_end(c, r, endTime)
+worst = max(energy_balance(run, rock) for rock in r)
+worstMap = worst_mapping_error(run, r)
 c.true('solidQuiet', worst <= 0.05,
        f"max |energy balance|/external work over the rocks = {worst:.3g} (tol 0.05)")
 c.true('alphaSolidConserved', worstMap <= 1e-3,

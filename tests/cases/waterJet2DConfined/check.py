@@ -47,6 +47,7 @@ from foamCase import checks
 run = sys.argv[1]
 sys.path.insert(0, os.path.join(run, 'case4'))
 from summary import results, table
+from jetChecks import reached_end, energy_balance, worst_mapping_error
 
 c = checks('waterJet2DConfined')
 
@@ -67,14 +68,12 @@ for k, v in r.items():
           f"{v['tensionRatio']:.2f} ft at {v['peakTensionTime']*1e6:.0f} us, x "
           f"{v['peakTensionX']*1e3:.2f} mm, {v['peakTensionDepth']*1e3:.2f} mm deep; "
           f"peak stagnation {v['peakStagnation']/1e6:.1f} MPa, wall {v['wall']:.0f} s")
-for k, v in r.items():
-    c.true(f'{k}ReachedEnd', v['time'] >= 0.995*1.2e-4,
-           f"solid time {v['time']*1e6:.2f} us vs endTime 120.00 us")
-    e = table(os.path.join(run, k), 'energy.dat')[-1]
-    bal = abs(e[5])/max(abs(e[4]), 1e-30)
+reached_end(c, r, 1.2e-4)
+for k in r:
+    bal = energy_balance(run, k)
     c.true(f'{k}Quiet', bal <= 0.05,
            f"|energy balance|/external work = {bal:.3g} (tol 0.05)")
-worstMap = max(abs(row[7]) for k in r for row in table(os.path.join(run, k), 'coupling.dat'))
+worstMap = worst_mapping_error(run, r)
 c.true('alphaSolidConserved', worstMap <= 1e-3,
        f"max |mapped - solid area|/solid area over the steps = {worstMap:.3g} (tol 1e-3)")
 c4, c5, c6 = r['case4'], r['case5'], r['case6']

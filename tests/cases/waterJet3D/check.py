@@ -45,6 +45,7 @@ run = sys.argv[1]
 sys.path.insert(0, os.path.join(os.environ['FOAM_TUTORIALS'], 'ibPimpleFoam',
                                 'waterJet2D'))
 from summary import results, table
+from jetChecks import reached_end, energy_balance, worst_mapping_error
 
 c = checks('waterJet3D')
 r = {rock: results(os.path.join(run, rock)) for rock in ('gildehaus', 'basalt')}
@@ -58,18 +59,12 @@ for rock, v in r.items():
           f"peak stagnation "
           f"{v['peakStagnation']/1e6:.1f} MPa, wall {v['wall']:.0f} s")
 
-for rock, v in r.items():
-    c.true(f'{rock}ReachedEnd', v['time'] >= 0.995*6.5e-5,
-           f"solid time {v['time']*1e6:.2f} us vs endTime 65 us")
+reached_end(c, r, 6.5e-5)
 g, b = r['gildehaus'], r['basalt']
 c.close('stagnation', g['peakStagnation'], 0.5*1000*320**2, 0.25, unit=' Pa')
 
-worst = worstMap = 0.0
-for rock in r:
-    e = table(os.path.join(run, rock), 'energy.dat')[-1]
-    worst = max(worst, abs(e[5])/max(abs(e[4]), 1e-30))
-    for row in table(os.path.join(run, rock), 'coupling.dat'):
-        worstMap = max(worstMap, abs(row[7]))
+worst = max(energy_balance(run, rock) for rock in r)
+worstMap = worst_mapping_error(run, r)
 c.true('solidQuiet', worst <= 0.05,
        f"max |energy balance|/external work = {worst:.3g} (tol 0.05)")
 c.true('alphaSolidConserved', worstMap <= 1e-6,

@@ -112,7 +112,7 @@ def recovered_sigma1(d, up, off, rMax=0.010):
         s1 = np.linalg.eigvalsh(T[:, :2, :2])[:, -1]
     else:
         s1 = np.linalg.eigvalsh(T)[:, -1]
-    dist = np.array([off(x) for x in X0])
+    dist = np.abs(X0[:, 0]) if up == 1 else np.hypot(X0[:, 0], X0[:, 1])
     near = np.where(dist < rMax)[0]
     if len(near) == 0:
         return 0.0, 0.0, 0.0
