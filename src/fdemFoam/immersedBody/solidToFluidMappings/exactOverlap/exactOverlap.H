@@ -83,7 +83,7 @@ Description
     taken with the current nodal velocities (exact for the stored
     pieces). What moves to another cell is at most ~dim x
     remapDisplacement of the element's volume (the tolerance against the
-    exact overlap; tests/cases/mappingExactOverlap measures it). A rock
+    exact overlap; tests/cases/waterJet3D measures it: 2.9e-4). A rock
     under a jet moves microns a step against fluid cells of 0.1-0.5 mm:
     with 0.01 almost no element is clipped again. 0 (default): every
     element is clipped at every mapping.
