@@ -5,6 +5,7 @@
 #include "solidVtkOutput.H"
 #include "OSspecific.H"
 #include "vtkWriter.H"
+#include <algorithm>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -90,6 +91,21 @@ Foam::fileName Foam::solidVtkOutput::write
     }
     vtk.addCellData("differentialStress", diff);
     vtk.addCellData("group", solid.elementGroup());
+
+    // Largest damage of an element's joints: > 0 where a crack has started
+    // (the joint is past its strength, softening), 1 where one is broken
+    std::vector<double> damage(nElements, 0.0);
+    for (int j = 0; j < solid.nJoints(); ++j)
+    {
+        const double D = solid.jointDamage(j);
+        if (D <= 0) continue;
+        const std::array<int, 6> nodes = solid.jointNodes(j);
+        for (const int n : {nodes[0], nodes[1]})
+        {
+            damage[n/nv] = std::max(damage[n/nv], D);
+        }
+    }
+    vtk.addCellData("damage", damage);
 
     // Fragment ids are renumbered so that the largest is 0
     const fdem::fragmentInfo frag = solid.fragments();

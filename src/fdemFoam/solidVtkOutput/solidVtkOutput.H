@@ -12,7 +12,9 @@ Description
       point data: displacement [m], velocity [m/s];
       cell data:  stress (Cauchy, tension positive) [Pa], sigma1, sigma3,
                   differentialStress = sigma1 - sigma3 [Pa], group (cell
-                  physical group tag: material / grain), fragment (the
+                  physical group tag: material / grain), damage (largest
+                  damage D of the element's joints: 0 intact, 0 < D < 1 a
+                  crack started, past the strength, 1 broken), fragment (the
                   element's fragment; 0 is the largest), porePressure [Pa,
                   compression positive] where a material has pore pressure.
     The broken joints are a dataset of their own, VTK/<name>Cracks/ and

@@ -3,8 +3,11 @@
 
     summary.py [case]      (default: this directory)
 
-Prints: cracks by mode (1 tensile, 2 shear, 3 mixed) and the mixed-mode
-share, fragments and the detached volume (area per metre in 2D), the
+Prints: the cracks started (joints past the failure criterion, broken or
+softening: the report's crack count) by mode, the first one's mode and
+time and where they are; the broken joints by mode (1 tensile, 2 shear,
+3 mixed) and the mixed-mode share, fragments and the detached volume
+(area per metre in 2D), the
 spread of the broken joints (x range, depth below the top), the peak
 stagnation pressure on the rock (probe on the axis, first fluid cell above
 the rock; rho_f p + backPressure) and the run time. Also importable:
@@ -140,6 +143,24 @@ def results(case='.'):
              damagedMixed=int(dmg[2]), damaged=int(dmg[3]))
     firstD = next((row for row in cr if len(row) >= 10 and row[9] > 0), None)
     r['firstDamageTime'] = firstD[0] if firstD else None
+    # Cracks started: joints past the failure criterion, broken or
+    # softening (damage is irreversible, so damaged + broken). This is the
+    # report's crack count: its first crack (3.4.3, Fig. 10) is the element
+    # whose stress first met the criterion, a joint where a discrete
+    # fracture forms; breaking through takes the opening G_I/(f_t I_z)
+    # more. Mode of the first: the columns of the first row that has one
+    r.update(startedTensile=r['tensile'] + r['damagedTensile'],
+             startedShear=r['shear'] + r['damagedShear'],
+             startedMixed=r['mixed'] + r['damagedMixed'])
+    r['started'] = r['startedTensile'] + r['startedShear'] + r['startedMixed']
+    firstS = next((row for row in cr if row[4] + (row[9] if len(row) >= 10
+                                                   else 0) > 0), None)
+    r['firstStartedTime'] = firstS[0] if firstS else None
+    r['firstStartedMode'] = None
+    if firstS:
+        m = [firstS[k] + (firstS[k + 5] if len(firstS) >= 10 else 0) > 0
+             for k in (1, 2, 3)]
+        r['firstStartedMode'] = ('tensile', 'shear', 'mixed')[m.index(True)]
     first = next((row for row in cr if row[4] > 0), None)
     r['firstCrackTime'] = first[0] if first else None
     r['firstCrackMode'] = (('tensile', 'shear', 'mixed')[
@@ -209,6 +230,27 @@ def results(case='.'):
             m = re.search(r'\bft\s+([-+0-9.eE]+)\s*;', open(rf).read())
             r['ft'] = float(m.group(1)) if m else 0.0
     xsOver = []
+    # Where the cracks started: the elements with damage > 0 (their largest
+    # joint damage) in the last solid frame; their off-axis extent (2D |x|,
+    # 3D r; largest and root-mean-square) and depth below the top: the
+    # "cracked area"
+    r.update(startedOffMax=0.0, startedOffRms=0.0, startedDepthMax=0.0)
+    frames = glob.glob(os.path.join(case, 'VTK', 'fdemSolid', '*.vtu'))
+    frames.sort(key=lambda f: int((re.findall(r'(\d+)\.vtu$', f) or ['-1'])[0]))
+    if frames:
+        d = read_vtu(frames[-1])
+        if d.get('damage') and d.get('Points'):
+            import numpy as np
+            P = np.array(d['Points'])
+            nv = int(d['offsets'][0])
+            C = P.reshape(-1, nv, 3).mean(axis=1)
+            up, _ = geometry(d['Points'])
+            off = np.abs(C[:, 0]) if up == 1 else np.hypot(C[:, 0], C[:, 1])
+            hit = np.array(d['damage']) > 0
+            if hit.any():
+                r['startedOffMax'] = float(off[hit].max())
+                r['startedOffRms'] = float(np.sqrt(np.mean(off[hit]**2)))
+                r['startedDepthMax'] = float(P[:, up].max() - C[hit, up].min())
     r.update(recoveredTension=0.0, recoveredTensionTime=0.0,
              recoveredTensionX=0.0, recoveredTensionDepth=0.0,
              recoveredRatio=0.0)
@@ -296,6 +338,17 @@ def main():
 
     print(f"Water jet on rock: {os.path.basename(os.path.abspath(case))}, "
           f"t = {r['time']*1e6:.1f} us")
+    ns = max(r['started'], 1)
+    print(f"  cracks started (joints past the failure criterion, broken or "
+          f"softening; the report's count): {r['started']}: tensile "
+          f"{r['startedTensile']} ({100*r['startedTensile']/ns:.0f} %), shear "
+          f"{r['startedShear']} ({100*r['startedShear']/ns:.0f} %), mixed "
+          f"{r['startedMixed']} ({100*r['startedMixed']/ns:.0f} %)"
+          + (f"; first {r['firstStartedMode']} at "
+             f"{r['firstStartedTime']*1e6:.1f} us; within {ax} <= "
+             f"{r['startedOffMax']*1e3:.2f} mm (rms {r['startedOffRms']*1e3:.2f}"
+             f" mm), {r['startedDepthMax']*1e3:.2f} mm deep"
+             if r['started'] else ""))
     print(f"  cracks (broken joints): {r['cracks']}: tensile {r['tensile']} "
           f"({100*r['tensile']/n:.0f} %), shear {r['shear']} "
           f"({100*r['shear']/n:.0f} %), mixed {r['mixed']} "
