@@ -15,12 +15,20 @@ Description
         shear strength (Mohr-Coulomb on the effective normal stress)
             f_s = c + max(0, -sigma_n') tan(phi),
             sigma_n' = sigma_n + alpha p   (tension positive),
-        sigma_n the joint's normal traction (trial value k_n delta_n/h,
-        capped at f_t in tension), alpha p the mean over the joint's two
-        elements of Biot's alpha times the pore pressure (p > 0
-        compressive): pore pressure lowers the effective compression and
-        with it the frictional part of the shear strength. The tensile
-        criterion acts on the transmitted (total) traction.
+        sigma_n the joint's (total) normal traction, alpha p the mean over
+        the joint's two elements of Biot's alpha times the pore pressure
+        (p > 0 compressive). Both criteria act on the effective traction
+        (Terzaghi's principle), through the effective opening
+        delta_n' = delta_n + alpha p h/k_n (trial sigma_n' = k_n delta_n'/h,
+        capped at f_t), while the joint transmits the total traction of
+        delta_n, capped in tension at z max(f_t - alpha p, 0): elastic, the
+        same as without pore pressure. A pore pressure lowers the
+        effective compression, so the frictional part of the shear
+        strength, and one raised by a compression (undrained) starts
+        damage in a joint whose total traction is still compressive (a
+        crack starts; it opens only when the total traction pulls). The
+        pore water does not push the faces apart: the undrained p does
+        not fall as a crack opens, so such a push would do unbounded work.
 
     Peak openings / slips (elastic penalty up to the peak)
         delta_np = h f_t/k_n,   delta_tp = h f_s/k_t
@@ -36,7 +44,7 @@ Description
     extreme confinement.
 
     Damage (irreversible: the largest D per pair is kept)
-        D_I  = max(0, (delta_n - delta_np)/Delta_n),
+        D_I  = max(0, (delta_n' - delta_np)/Delta_n),
         D_II = max(0, (s - delta_tp)/Delta_t),
         D    = max over history of sqrt(D_I^2 + D_II^2);
     the pair is broken at D >= 1, and its joint with it (the solid marks
@@ -47,7 +55,8 @@ Description
 
     Traction (tension positive), z = z(D):
         sigma = (k_n/h) delta_n                      delta_n <= 0 (kept)
-        sigma = min((k_n/h) delta_n, z f_t)          delta_n > 0
+        sigma = min((k_n/h) delta_n, z f_t*)         delta_n > 0
+        f_t* = max(f_t - alpha p, 0)
         tau   = min((k_t/h) s, z f_s) delta_t/s
     i.e. elastic up to the (softened) strength, then on the softening
     curve; unloading at fixed D follows the same curve back (no
@@ -167,15 +176,22 @@ public:
             t[0] = t[1] = t[2] = 0;
             return 0;
         }
-        const double dn = delta[0]*n[0] + delta[1]*n[1] + delta[2]*n[2];
+        const double dnTotal = delta[0]*n[0] + delta[1]*n[1] + delta[2]*n[2];
         double dt[3];
-        for (int i = 0; i < 3; ++i) dt[i] = delta[i] - dn*n[i];
+        for (int i = 0; i < 3; ++i) dt[i] = delta[i] - dnTotal*n[i];
         const double s = std::sqrt(dt[0]*dt[0] + dt[1]*dt[1] + dt[2]*dt[2]);
         const double an = kn_/h, at = kt_/h;
 
+        // The criteria see the effective normal stress sigma_n + alpha p
+        // (Terzaghi): the opening it corresponds to. What the joint
+        // transmits stays the total traction of dnTotal: a pore push on
+        // the faces would do unbounded work as the joint opens, since the
+        // undrained p does not fall with the crack's volume
+        const double dn = dnTotal + alphaP/an;
+
         // Strengths (Mohr-Coulomb on the effective normal stress)
         const double sn = dn <= 0 ? an*dn : std::min(an*dn, ft_);
-        const double fs = c_ + std::max(0.0, -(sn + alphaP))*tanPhi_;
+        const double fs = c_ + std::max(0.0, -sn)*tanPhi_;
 
         // Damage parts
         const double dnp = ft_/an, dtp = fs/at;
@@ -194,20 +210,25 @@ public:
 
         // Traction on the (softened) curve
         const double zz = z(curve_, st.D);
-        const double sig = dn <= 0 ? an*dn : std::min(an*dn, zz*ft_);
+        // Tensile cap on the total traction: effective f_t less alpha p
+        const double cap = std::max(ft_ - alphaP, 0.0);
+        const double sig =
+            dnTotal <= 0 ? an*dnTotal : std::min(an*dnTotal, zz*cap);
         const double tau = std::min(at*s, zz*fs);
         const double ts = s > 0 ? tau/s : 0;
         for (int i = 0; i < 3; ++i) t[i] = sig*n[i] + ts*dt[i];
 
-        // Stored energy at the new damage; dissipation by damage growth
-        const double psiN =
-            dn <= 0 ? 0.5*an*dn*dn : capEnergy(dn, an, zz*ft_);
+        // Stored energy at the new damage (a potential at fixed D and
+        // alpha p); dissipation by damage growth
+        const double psiN = dnTotal <= 0
+          ? 0.5*an*dnTotal*dnTotal : capEnergy(dnTotal, an, zz*cap);
         const double psi = psiN + capEnergy(s, at, zz*fs);
         if (st.D > D0)
         {
             const double z0 = z(curve_, D0);
             const double psi0 =
-                (dn <= 0 ? 0.5*an*dn*dn : capEnergy(dn, an, z0*ft_))
+                (dnTotal <= 0
+                  ? 0.5*an*dnTotal*dnTotal : capEnergy(dnTotal, an, z0*cap))
               + capEnergy(s, at, z0*fs);
             dissipated = psi0 - psi;
         }
