@@ -4,18 +4,22 @@ of the confined, coupled runs.
 Report: Case 4 cracks; pore pressure transients on spread the cracks over
 a slightly wider area beneath and to the side of the jet; back pressure
 2.5 MPa instead of 0.1 MPa (radial stress 5 MPa in both) significantly
-reduces cracking and penetration.
+reduces cracking and penetration, "as the increased back pressure acts
+like an increased axial confining pressure".
 
-Cracks are the report's (summary.py: cracks started, joints past the
-failure criterion, broken or softening); none breaks through in 120 us
-(tests/cases/waterJet2D). Measured (default mesh, 120 us): Case 4 4
-cracks (beside the jet, |x| ~ 6 mm, 0.24 mm deep), Case 5 20 (beside),
-Case 6 98 (beneath the jet, |x| <= 2.8 mm, to 4.0 mm deep), Case 7 219
-(|x| <= 3.6 mm, 7.1 mm deep), all tensile. With pore pressure on, the
-jet's compression raises p (undrained, B = 0.85) under the impact, and
-the joints fail on the effective stress sigma_n + alpha p (Terzaghi):
-cracks start beneath the jet where the total stress is compressive.
-Checked:
+The cases use the report's treatment (the tutorial's defaults): the back
+pressure a constant added onto the fluid's load, the water pulling at most
+0.1 MPa below it (cavitation ambient), pore-pressure transients from zero
+(eq. 9; poreStart zero). Cracks are the report's (summary.py: cracks
+started, joints past the failure criterion, broken or softening); none
+breaks through in 120 us (tests/cases/waterJet2D). Measured (default
+mesh, 120 us), all tensile: Case 4 2 (beside the jet, |x| ~ 6 mm,
+0.24 mm deep), Case 5 0, Case 6 94 (beneath the jet, |x| <= 2.8 mm, to
+4.0 mm deep), Case 7 66; Case 5 with the vapour bound 20. With pore
+pressure on, the jet's compression raises p (undrained, B = 0.85) under
+the impact and the joints fail on the effective stress sigma_n + alpha p
+(Terzaghi): cracks start beneath the jet where the total stress is
+compressive. Checked:
 
 - stillStart: Case 7 with no jet (all loads: 5 MPa on the sides, 2.5 MPa
   back pressure on the top, pore pressure on) stays still over 5 us: the
@@ -23,10 +27,17 @@ Checked:
   1e-9 J/m (an unbalanced 5 MPa would give ~1 J/m), mean displacement of
   the top below 1 nm;
 - case4Cracks: Case 4 starts cracks (the report's Fig. 13);
+- backPressureReduces: 2.5 MPa of back pressure starts fewer cracks than
+  0.1 MPa, pore pressure off (Case 5 than 4) and on (Case 7 than 6);
 - poreWidens: pore pressure on starts cracks over a larger, deeper area
   at both back pressures: more cracks (Case 6 than 4, Case 7 than 5) and
   reaching deeper below the top (Case 6 than 4). The report's "slightly"
-  is not checked: the model's effect is large (98 against 4);
+  is not checked: the model's effect is large (94 against 2);
+- vapourBoundPulls: with the water pulling down to the absolute vapour
+  pressure (cavitation vapour, minPressure -0.1 MPa gauge) instead, the
+  2.5 MPa of back pressure lets the start-up vortex pull 2.6 MPa below the
+  ambient and Case 5 starts more cracks than with the ambient bound: the
+  back-pressure trend rests on how the water cavitates (README.md);
 - confinementReduces: the peak principal tension near the jet (sigma1,
   |x| < 10 mm, write times) of Case 4 is below that of the unconfined
   slab's 5.09 MPa (tests/cases/waterJet2D, same mesh and jet) by at least
@@ -35,17 +46,6 @@ Checked:
   when that run is absent);
 - <case>ReachedEnd, <case>Quiet (energy balance within 5 % of the external
   work), alphaSolidConserved (mapping error <= 1e-3 at every step).
-Back pressure is reported, not checked: the model goes the other way
-(Case 5 20 cracks against Case 4's 4, Case 7 219 against Case 6's 98).
-Pore pressure off, the water cavitates at minPressure -0.1 MPa gauge
-(absolute vapour pressure) whatever the back pressure, so with 2.5 MPa
-of back pressure the start-up vortex may pull 2.6 MPa below the ambient
-before it cavitates, with 0.1 MPa only 0.2 MPa (the cracks of Cases 4, 5
-lie under the vortex, beside the jet); pore pressure on, the rock is
-saturated at the back pressure (p0 = pb) under the same total radial
-stress, so its effective confinement is 5 - alpha pb MPa: 2.7 MPa at
-2.5 MPa of back pressure. The report adds the back pressure onto the
-fluid pressure with, as far as it says, neither (README.md).
 """
 import os
 import sys
@@ -69,7 +69,7 @@ c.true('stillStart', e[1] <= 1e-9 and abs(topUy) <= 1e-9,
        f"{topUy:.3g} m (tol 1e-9)")
 
 r = {k: results(os.path.join(run, k))
-     for k in ('case4', 'case5', 'case6', 'case7')}
+     for k in ('case4', 'case5', 'case6', 'case7', 'case5vapour')}
 for k, v in r.items():
     print(f"    {k}: {v['started']} cracks started ({v['startedTensile']} tensile, "
           f"{v['startedShear']} shear, {v['startedMixed']} mixed) within "
@@ -90,8 +90,17 @@ worstMap = worst_mapping_error(run, r)
 c.true('alphaSolidConserved', worstMap <= 1e-3,
        f"max |mapped - solid area|/solid area over the steps = {worstMap:.3g} (tol 1e-3)")
 c4, c5, c6, c7 = r['case4'], r['case5'], r['case6'], r['case7']
+c5v = r['case5vapour']
 c.true('case4Cracks', c4['started'] > 0,
        f"Case 4 {c4['started']} cracks started (need > 0)")
+c.true('backPressureReduces',
+       c5['started'] < c4['started'] and c7['started'] < c6['started'],
+       f"cracks started, back pressure 2.5 vs 0.1 MPa: Case 5 {c5['started']} vs "
+       f"Case 4 {c4['started']}, Case 7 {c7['started']} vs Case 6 {c6['started']} "
+       f"(need fewer)")
+c.true('vapourBoundPulls', c5v['started'] > c5['started'],
+       f"Case 5 cracks started: water pulling to the vapour pressure "
+       f"{c5v['started']} vs 0.1 MPa below the ambient {c5['started']} (need more)")
 c.true('poreWidens',
        c6['started'] > c4['started'] and c7['started'] > c5['started']
        and c6['startedDepthMax'] > c4['startedDepthMax'],
@@ -111,8 +120,4 @@ if os.path.isdir(os.path.join(unconfinedDir, 'postProcessing')):
 else:
     print('SKIP waterJet2DConfined.confinementReduces: no unconfined run in '
           + unconfinedDir)
-print(f"    back pressure (reported, not checked): cracks started Case 5 "
-      f"{c5['started']} vs Case 4 {c4['started']}, Case 7 {c7['started']} vs "
-      f"Case 6 {c6['started']}; peak sigma1 Case 5 {c5['peakTension']/1e6:.3f} MPa "
-      f"vs Case 4 {c4['peakTension']/1e6:.3f} MPa")
 c.exit()
