@@ -270,6 +270,31 @@ double fdem::solid::stableTimeStep() const
 }
 
 
+double fdem::solid::maxWaveSpeed() const
+{
+    double c = 0;
+    for (const stVenantKirchhoff& m : materials_)
+    {
+        c = std::max(c, std::sqrt(m.pWaveModulus()/m.rho));
+    }
+    return c;
+}
+
+
+double fdem::solid::maxNodeSpeed() const
+{
+    double v2 = 0;
+    for (size_t n = 0; n < v_[0].size(); ++n)
+    {
+        const double s2 =
+            v_[0][n]*v_[0][n] + v_[1][n]*v_[1][n] + v_[2][n]*v_[2][n];
+        if (!std::isfinite(s2)) return HUGE_VAL;
+        v2 = std::max(v2, s2);
+    }
+    return std::sqrt(v2);
+}
+
+
 void fdem::solid::step(const double dt)
 {
     const double dtS = stableTimeStep();

@@ -193,6 +193,13 @@ public:
         //  penalties, damping)
         double stableTimeStep() const;
 
+        //- Largest P-wave speed of the materials, sqrt(M/rho) [m/s]: a
+        //  node faster than that has a strain above 1 (v = sigma/(rho c))
+        double maxWaveSpeed() const;
+
+        //- Largest node speed [m/s]; infinity if any is not finite
+        double maxNodeSpeed() const;
+
         //- One explicit step of dt [s]; throws fdem::error if
         //  dt > stableTimeStep() or dt <= 0
         void step(double dt);

@@ -171,7 +171,8 @@ Foam::functionObjects::fdemSolid::fdemSolid
     startTime_(runTime.startTime().value()),
     solidWall_(0),
     mappingWall_(0),
-    forcesWall_(0)
+    forcesWall_(0),
+    maxSpeed_(0)
 {
     read(dict);
 }
@@ -217,6 +218,18 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
             << " safetyFactor " << properties_->settings().safetyFactor
             << "); allowed <= " << solid_->stableTimeStep()
             << ", or no entry for the automatic step" << exit(FatalIOError);
+    }
+
+    // A node faster than the P-wave speed has a strain above 1 (v = sigma/
+    // (rho c)): the solution has diverged, and the run stops there
+    maxSpeed_ = dict.getOrDefault<scalar>("maxSpeed", solid_->maxWaveSpeed());
+    if (!(maxSpeed_ > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'maxSpeed' = " << maxSpeed_ << " in " << dict.name()
+            << ": allowed > 0 [m/s] (default: the largest P-wave speed of the"
+            << " materials, " << solid_->maxWaveSpeed() << " m/s)"
+            << exit(FatalIOError);
     }
 
     Info<< type() << ' ' << name() << ": " << solid_->dim() << "D solid from "
@@ -278,6 +291,29 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
 }
 
 
+void Foam::functionObjects::fdemSolid::checkDiverged()
+{
+    const scalar vMax = solid_->maxNodeSpeed();
+    if (vMax <= maxSpeed_)
+    {
+        return;
+    }
+    // Keep what was computed: the tables and the solid as it is now
+    writeDatFiles();
+    write();
+    FatalErrorInFunction
+        << "the solution diverged at time " << time_.timeName() << " s (step "
+        << time_.timeIndex() << "): largest solid node speed " << vMax
+        << " m/s, above maxSpeed " << maxSpeed_ << " m/s (default: the"
+        << " largest P-wave speed; a node that fast has a strain above 1)."
+        << nl << "    The results up to here are written (postProcessing/"
+        << name() << ", VTK/" << name() << ".pvd). Coupled runs: a very"
+        << " negative minPressure lets the water pull loosened fragments"
+        << " without bound, which the explicit coupling cannot follow."
+        << exit(FatalError);
+}
+
+
 bool Foam::functionObjects::fdemSolid::execute()
 {
     const scalar target = time_.value() - startTime_;
@@ -305,6 +341,7 @@ bool Foam::functionObjects::fdemSolid::execute()
     }
     nSubSteps_ += nSub;
     updateFragments();
+    checkDiverged();
     if (coupling_)
     {
         timer.timeIncrement();

@@ -68,6 +68,7 @@ Usage
         writeInterval| interval of writeControl             | no       | 1
         log          | progress to standard output          | no       | yes
         writeToFile  | write the .dat files                 | no       | yes
+        maxSpeed     | divergence guard: largest node speed [m/s] before the run stops (results written) | no | largest P-wave speed of the materials
         rhoFluid     | fluid density [kg/m^3] (coupled)     | no       | 1000
         backPressure | added to the fluid pressure on the solid [Pa] (coupled) | no | 0
         fluidForces  | fluid traction on the solid (coupled) | no      | yes
@@ -162,11 +163,18 @@ class fdemSolid
         scalar mappingWall_;
         scalar forcesWall_;
 
+        //- Divergence guard: a node faster than this [m/s] stops the run
+        scalar maxSpeed_;
+
 
     // Private Member Functions
 
         //- Write the headers of the .dat files
         void writeFileHeaders();
+
+        //- Stop the run (FatalError, results written) once a solid node
+        //  moves faster than maxSpeed_
+        void checkDiverged();
 
         //- Append the current state to the .dat files
         void writeDatFiles();

@@ -37,16 +37,25 @@ fail. Checked:
 - solidQuiet: the solid's energy balance (kinetic + elastic + dissipated
   - external work) within 5 % of the external work, every rock;
 - alphaSolidConserved: the mapped solid area matches the solid's to 1e-3
-  at every step (coupling.dat, relative mapping error), every rock.
+  at every step (coupling.dat, relative mapping error), every rock;
+- divergenceStops: with the suction unbounded (minPressure -1e12) the
+  loosened surface elements are pulled out and the explicit coupling
+  diverges (README.md); the run stops with a FatalError naming the time,
+  the node speed and maxSpeed (default the P-wave speed, 3472 m/s), and
+  its results are kept: energy.dat reaches the stop time and the solid
+  VTK series has a frame there (measured: stops at 80.9 us);
+- badMaxSpeedRefused: maxSpeed -1 is refused (non-zero exit, a
+  FatalIOError naming the entry, the value and what is allowed).
 """
 import os
+import re
 import sys
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', '..', 'lib'))
 from foamCase import checks
 
 run = sys.argv[1]
 sys.path.insert(0, os.path.join(run, 'gildehaus'))
-from summary import results
+from summary import results, table
 from jetChecks import reached_end, energy_balance, worst_mapping_error
 
 c = checks('waterJet2D')
@@ -98,4 +107,28 @@ c.true('solidQuiet', worst <= 0.05,
        f"max |energy balance|/external work over the rocks = {worst:.3g} (tol 0.05)")
 c.true('alphaSolidConserved', worstMap <= 1e-3,
        f"max |mapped - solid area|/solid area over the steps = {worstMap:.3g} (tol 1e-3)")
+# The divergence guard
+sus = os.path.join(run, 'suction')
+status = int(open(os.path.join(sus, 'exitStatus')).read())
+log = open(os.path.join(sus, 'log.ibPimpleFoam')).read()
+m = re.search(r'diverged at time ([0-9.eE+-]+) s .*?node speed ([0-9.eE+-]+) m/s, '
+              r'above maxSpeed ([0-9.eE+-]+) m/s', log)
+tStop = float(m.group(1)) if m else -1
+lastE = table(sus, 'energy.dat')[-1][0] if m else -2
+series = open(os.path.join(sus, 'VTK', 'fdemSolid.pvd')).read()
+lastFrame = max(float(t) for t in re.findall(r'timestep="([^"]+)"', series))
+c.true('divergenceStops',
+       status != 0 and m is not None and abs(lastE - tStop) <= 1e-9
+       and abs(lastFrame - tStop) <= 1e-9 and tStop < endTime,
+       f"exit status {status}; stop at {tStop*1e6:.2f} us, speed "
+       f"{m.group(2) if m else '-'} m/s > maxSpeed {m.group(3) if m else '-'} m/s; "
+       f"energy.dat to {lastE*1e6:.2f} us, last VTK frame {lastFrame*1e6:.2f} us "
+       f"(need both at the stop, before endTime)")
+bad = os.path.join(run, 'badMaxSpeed')
+status = int(open(os.path.join(bad, 'exitStatus')).read())
+log = open(os.path.join(bad, 'log.ibPimpleFoam')).read()
+ok = status != 0 and 'FOAM FATAL IO ERROR' in log and \
+    "'maxSpeed' = -1" in log and 'allowed > 0' in log
+c.true('badMaxSpeedRefused', ok,
+       f"exit status {status}; FatalIOError names entry, value, allowed: {ok}")
 c.exit()
