@@ -68,7 +68,7 @@ Usage
         writeInterval| interval of writeControl             | no       | 1
         log          | progress to standard output          | no       | yes
         writeToFile  | write the .dat files                 | no       | yes
-        maxSpeed     | divergence guard: largest node speed [m/s] before the run stops (results written) | no | largest P-wave speed of the materials
+        maxSpeed     | divergence guard, checked each time step: largest node speed [m/s] before the run stops (results written); a large value turns it off | no | largest P-wave speed of the materials
         rhoFluid     | fluid density [kg/m^3] (coupled)     | no       | 1000
         backPressure | added to the fluid pressure on the solid [Pa] (coupled) | no | 0
         fluidForces  | fluid traction on the solid (coupled) | no      | yes

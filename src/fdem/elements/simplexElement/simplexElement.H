@@ -100,10 +100,12 @@ struct simplexElement
         {
             // Undrained pore pressure p = p0 - B K_u ln J; Kirchhoff
             // -alpha (p - p0) I, energy alpha B K_u (ln J)^2/2
+            // (held at pMin beyond the cavitation strain)
             const double lnJ = std::log(F.determinant());
-            p -= m.poro.BKu*lnJ;
-            P += (m.poro.alpha*m.poro.BKu*lnJ)*F.inverse().transpose();
-            W += V0*0.5*m.poro.alpha*m.poro.BKu*lnJ*lnJ;
+            const double lp = m.poro.lnJPore(lnJ);
+            p -= m.poro.BKu*lp;
+            P += (m.poro.alpha*m.poro.BKu*lp)*F.inverse().transpose();
+            W += V0*m.poro.energy(lnJ);
         }
         Pd = 0;
         if (m.mu > 0)
@@ -148,7 +150,8 @@ struct simplexElement
         {
             for (int i = 0; i < Dim; ++i) Ds(i, k-1) = x[k][i] - x[0][i];
         }
-        return m.poro.p0 - m.poro.BKu*std::log((Ds*DmInv).determinant());
+        return m.poro.p0
+          - m.poro.BKu*m.poro.lnJPore(std::log((Ds*DmInv).determinant()));
     }
 
     //- Cauchy stress xx yy zz xy yz xz (elastic + pre-stress + pore
@@ -175,7 +178,7 @@ struct simplexElement
         if (m.poro.BKu > 0)
         {
             // Pore part of the total stress, -alpha (p - p0)/J
-            sp = m.poro.alpha*m.poro.BKu*std::log(J)/J;
+            sp = m.poro.alpha*m.poro.BKu*m.poro.lnJPore(std::log(J))/J;
             s += sp*mat::Identity();
         }
         if constexpr (Dim == 2)

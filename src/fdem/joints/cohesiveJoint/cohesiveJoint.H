@@ -29,6 +29,13 @@ Description
         crack starts; it opens only when the total traction pulls). The
         pore water does not push the faces apart: the undrained p does
         not fall as a crack opens, so such a push would do unbounded work.
+        Past the peak the total cap softens as z max(f_t - alpha p, 0), so
+        the work to separate a joint in mode I is G_I max(f_t - alpha p,
+        0)/f_t: a compressive pore pressure lowers it, a suction (bounded
+        by the pore water's cavitation, biotUndrained pMin) raises it.
+        alpha p is held within a step: its change at fixed D moves stored
+        energy that is not booked as dissipation (waterJet2DConfined:
+        energy balance within 1.1e-4 of the external work).
 
     Peak openings / slips (elastic penalty up to the peak)
         delta_np = h f_t/k_n,   delta_tp = h f_s/k_t

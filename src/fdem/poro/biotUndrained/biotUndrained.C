@@ -27,6 +27,7 @@ fdem::biotUndrained::biotUndrained(const modelCoeffs& c)
     B_(c.get("B", 0, modelCoeffs::above)),
     nuU_(c.getOrDefault("nuU", -1)),
     p0_(c.getOrDefault("p0", 0)),
+    pMin_(c.getOrDefault("pMin", -1e5)),
     name_(c.name())
 {
     if (!(B_ <= 1))
@@ -38,6 +39,12 @@ fdem::biotUndrained::biotUndrained(const modelCoeffs& c)
     {
         throw error(msg("entries 'p0' = ", p0_, ", 'nuU' = ", nuU_, " in ",
             name_, ": allowed finite values"));
+    }
+    if (!(pMin_ < p0_))
+    {
+        throw error(msg("entry 'pMin' = ", pMin_, " in ", name_,
+            ": allowed pMin < p0 = ", p0_, " (the pore water cavitates below"
+            " pMin; default -1e5, vacuum at atmospheric ambient)"));
     }
 }
 
@@ -62,6 +69,7 @@ fdem::poroConstants fdem::biotUndrained::constants
     p.B = B_;
     p.nuU = nuU;
     p.p0 = p0_;
+    p.pMin = pMin_;
     p.Ku = 2*G*(1 + nuU)/(3*(1 - 2*nuU));
     p.alpha = 3*(nuU - nu)/(B_*(1 - 2*nu)*(1 + nuU));
     if (!(p.alpha <= 1))

@@ -31,7 +31,10 @@ Description
 
     Coefficients (biotUndrainedCoeffs): B (Skempton) in (0, 1]; nuU
     (optional, default nu/0.6 as in the report) with nu < nuU < 0.5; p0
-    [Pa] (optional, default 0). The resulting alpha must lie in (0, 1]:
+    [Pa] (optional, default 0); pMin [Pa] < p0 (optional, default -1e5:
+    vacuum at atmospheric ambient): the pore water cavitates there, so a
+    dilation past p = pMin draws no more suction (the pore term is held:
+    energy linear in ln J beyond, P_p = -alpha (pMin - p0) F^-T). The resulting alpha must lie in (0, 1]:
     B >= 3(nu_u - nu)/((1 - 2nu)(1 + nu_u)) (the error names the bound).
 
 SourceFiles
@@ -52,7 +55,7 @@ class biotUndrained final
     public poroModel
 {
     //- Coefficients (nuU < 0: nu/0.6)
-    double B_, nuU_, p0_;
+    double B_, nuU_, p0_, pMin_;
     std::string name_;
 
 public:

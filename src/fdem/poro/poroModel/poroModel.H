@@ -27,6 +27,7 @@ SourceFiles
 #ifndef fdem_poroModel_H
 #define fdem_poroModel_H
 
+#include <cmath>
 #include "modelCoeffs.H"
 
 #include <functional>
@@ -48,6 +49,26 @@ struct poroConstants
 
     //- Initial (back) pore pressure p0 [Pa], positive compressive
     double p0 = 0;
+
+    //- Lowest pore pressure [Pa]: the pore water cavitates below it, so
+    //  a dilation past p = pMin draws no more suction
+    double pMin = -HUGE_VAL;
+
+    //- ln J of the pore term: ln J, held at the cavitation strain
+    //  (p0 - pMin)/(B K_u) beyond it
+    double lnJPore(const double lnJ) const
+    {
+        const double lc = (p0 - pMin)/BKu;
+        return lnJ > lc ? lc : lnJ;
+    }
+
+    //- Pore energy per reference volume, alpha B K_u (ln J)^2/2 up to the
+    //  cavitation strain, linear (constant suction) beyond
+    double energy(const double lnJ) const
+    {
+        const double l = lnJPore(lnJ);
+        return alpha*BKu*(0.5*l*l + l*(lnJ - l));
+    }
 
     //- Skempton's B, undrained Poisson's ratio, undrained bulk modulus
     //  K_u [Pa] and Biot modulus M [Pa] (K_u = K + alpha^2 M), for output
