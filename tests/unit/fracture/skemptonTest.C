@@ -18,18 +18,32 @@ Description
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 using namespace fdemTest;
 
-TEST(skempton, undrainedHydrostatic3D)
+namespace
+{
+
+//- The 3 x 3 x 3 box of Gildehaus (E, nu) with biotUndrained (B, p0 and,
+//  if given, pMin), pressure P on all six faces (ramped), relaxed by mass
+//  damping over 8 ramp times
+std::unique_ptr<fdem::solid> relaxedBox
+(
+    double B,
+    double p0,
+    double P,
+    const double* pMin = nullptr
+)
 {
     const double E = gildehaus::E, nu = gildehaus::nu, rho = gildehaus::rho;
-    const double B = 0.9, p0 = 0.1e6, P = 10e6, Lb = 0.01;
+    const double Lb = 0.01, cP = std::sqrt(E/rho);
     fdem::solidSettings set;
-    const double cP = std::sqrt(E/rho);
     fdem::materialSettings m = material(E, nu, rho, 0, 3*cP/Lb);
     m.poroModel = "biotUndrained";
     m.poroCoeffs.set("B", B);
     m.poroCoeffs.set("p0", p0);
+    if (pMin) m.poroCoeffs.set("pMin", *pMin);
     set.materials["solid"] = m;
     set.joints.kn = 100*E;
     const double tRamp = 20*Lb/cP;
@@ -37,12 +51,48 @@ TEST(skempton, undrainedHydrostatic3D)
     {
         set.boundaryConditions.push_back({g, fdem::bcType::pressure, {true, true, true}, {P, 0, 0}, tRamp});
     }
-    fdem::solid s(fdem::boxMesh(Lb, Lb, Lb, 3, 3, 3), set);
-    ASSERT_TRUE(s.poroActive());
-
-    const double dt = s.stableTimeStep();
+    auto s = std::make_unique<fdem::solid>(fdem::boxMesh(Lb, Lb, Lb, 3, 3, 3), set);
+    const double dt = s->stableTimeStep();
     const long n = long(8*tRamp/dt);
-    for (long i = 0; i < n; ++i) s.step(dt);
+    for (long i = 0; i < n; ++i) s->step(dt);
+    return s;
+}
+
+//- ln J of element e (current over reference volume)
+double elementLnJ(const fdem::solid& s, const int e)
+{
+    double V[2];
+    for (int c = 0; c < 2; ++c)
+    {
+        double X[4][3];
+        for (int k = 0; k < 4; ++k)
+        {
+            const int nd = s.elementNode(e, k);
+            X[k][0] = c ? s.x()[nd] : s.X0()[nd];
+            X[k][1] = c ? s.y()[nd] : s.Y0()[nd];
+            X[k][2] = c ? s.z()[nd] : s.Z0()[nd];
+        }
+        double u[3], v[3], w[3];
+        for (int d = 0; d < 3; ++d)
+        {
+            u[d] = X[1][d] - X[0][d]; v[d] = X[2][d] - X[0][d]; w[d] = X[3][d] - X[0][d];
+        }
+        V[c] = u[0]*(v[1]*w[2] - v[2]*w[1]) - u[1]*(v[0]*w[2] - v[2]*w[0])
+             + u[2]*(v[0]*w[1] - v[1]*w[0]);
+    }
+    return std::log(V[1]/V[0]);
+}
+
+} // End anonymous namespace
+
+
+TEST(skempton, undrainedHydrostatic3D)
+{
+    const double E = gildehaus::E, nu = gildehaus::nu;
+    const double B = 0.9, p0 = 0.1e6, P = 10e6;
+    const auto box = relaxedBox(B, p0, P);
+    const fdem::solid& s = *box;
+    ASSERT_TRUE(s.poroActive());
 
     fdem::stressField sf;
     s.elementStress(sf);
@@ -56,26 +106,7 @@ TEST(skempton, undrainedHydrostatic3D)
     {
         const double sm = (sf.sigma[0][e] + sf.sigma[1][e] + sf.sigma[2][e])/3;
         const double sk = (p[e] - p0)/(-B*sm);
-        // ln J from the current and reference volumes
-        double Xr[4][3], Xc[4][3];
-        for (int k = 0; k < 4; ++k)
-        {
-            const int nd = s.elementNode(e, k);
-            Xr[k][0] = s.X0()[nd]; Xr[k][1] = s.Y0()[nd]; Xr[k][2] = s.Z0()[nd];
-            Xc[k][0] = s.x()[nd]; Xc[k][1] = s.y()[nd]; Xc[k][2] = s.z()[nd];
-        }
-        auto vol = [](const double X[4][3])
-        {
-            double u[3], v[3], w[3];
-            for (int c = 0; c < 3; ++c)
-            {
-                u[c] = X[1][c] - X[0][c]; v[c] = X[2][c] - X[0][c]; w[c] = X[3][c] - X[0][c];
-            }
-            return u[0]*(v[1]*w[2] - v[2]*w[1]) - u[1]*(v[0]*w[2] - v[2]*w[0])
-                 + u[2]*(v[0]*w[1] - v[1]*w[0]);
-        };
-        const double lnJ = std::log(vol(Xc)/vol(Xr));
-        const double K = sm/lnJ;
+        const double K = sm/elementLnJ(s, e);
         worstSk = std::max(worstSk, std::abs(sk - 1));
         worstSm = std::max(worstSm, std::abs(sm/(-P) - 1));
         worstK = std::max(worstK, std::abs(K/Ku - 1));
@@ -98,26 +129,10 @@ TEST(skempton, undrainedHydrostatic3D)
 // E/(3(1 - 2nu)) within 1 % (undrained it would be K_u, 1.6 K here).
 TEST(skempton, cavitationBoundsSuction3D)
 {
-    const double E = gildehaus::E, nu = gildehaus::nu, rho = gildehaus::rho;
-    const double B = 0.9, p0 = 0.1e6, pMin = -0.1e6, P = -10e6, Lb = 0.01;
-    fdem::solidSettings set;
-    const double cP = std::sqrt(E/rho);
-    fdem::materialSettings m = material(E, nu, rho, 0, 3*cP/Lb);
-    m.poroModel = "biotUndrained";
-    m.poroCoeffs.set("B", B);
-    m.poroCoeffs.set("p0", p0);
-    m.poroCoeffs.set("pMin", pMin);
-    set.materials["solid"] = m;
-    set.joints.kn = 100*E;
-    const double tRamp = 20*Lb/cP;
-    for (const char* g : {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"})
-    {
-        set.boundaryConditions.push_back({g, fdem::bcType::pressure, {true, true, true}, {P, 0, 0}, tRamp});
-    }
-    fdem::solid s(fdem::boxMesh(Lb, Lb, Lb, 3, 3, 3), set);
-    const double dt = s.stableTimeStep();
-    const long n = long(8*tRamp/dt);
-    for (long i = 0; i < n; ++i) s.step(dt);
+    const double E = gildehaus::E, nu = gildehaus::nu;
+    const double B = 0.9, p0 = 0.1e6, pMin = -0.1e6, P = -10e6;
+    const auto box = relaxedBox(B, p0, P, &pMin);
+    const fdem::solid& s = *box;
 
     fdem::stressField sf;
     s.elementStress(sf);
@@ -130,28 +145,11 @@ TEST(skempton, cavitationBoundsSuction3D)
     for (int e = 0; e < s.nElements(); ++e)
     {
         const double sm = (sf.sigma[0][e] + sf.sigma[1][e] + sf.sigma[2][e])/3;
-        double V[2];
-        for (int c = 0; c < 2; ++c)
-        {
-            double X[4][3];
-            for (int k = 0; k < 4; ++k)
-            {
-                const int nd = s.elementNode(e, k);
-                X[k][0] = c ? s.x()[nd] : s.X0()[nd];
-                X[k][1] = c ? s.y()[nd] : s.Y0()[nd];
-                X[k][2] = c ? s.z()[nd] : s.Z0()[nd];
-            }
-            double u[3], v[3], w[3];
-            for (int d = 0; d < 3; ++d)
-            {
-                u[d] = X[1][d] - X[0][d]; v[d] = X[2][d] - X[0][d]; w[d] = X[3][d] - X[0][d];
-            }
-            V[c] = u[0]*(v[1]*w[2] - v[2]*w[1]) - u[1]*(v[0]*w[2] - v[2]*w[0])
-                 + u[2]*(v[0]*w[1] - v[1]*w[0]);
-        }
-        const double lnJ = std::log(V[1]/V[0]);
         worstP = std::max(worstP, std::abs(p[e] - pMin));
-        worstK = std::max(worstK, std::abs((sm - alpha*(p0 - pMin))/lnJ/K - 1));
+        worstK = std::max
+        (
+            worstK, std::abs((sm - alpha*(p0 - pMin))/elementLnJ(s, e)/K - 1)
+        );
     }
     std::printf("  cavitation: worst |p - pMin| %.3e Pa (tol %.1e); drained K "
         "worst |dev| %.2e (tol 1 %%; K = %.4e Pa)\n",
