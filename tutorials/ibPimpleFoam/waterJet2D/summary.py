@@ -124,6 +124,26 @@ def recovered_sigma1(d, up, off, rMax=0.010):
         float(X0[:, up].max() - X0[i, up])
 
 
+def started_extent(d, up):
+    """Where the cracks started in solid frame d (damage is irreversible:
+    the last frame has them all): the elements with damage > 0 (their
+    largest joint damage), their off-axis extent (2D |x|, 3D r; largest
+    and root-mean-square) and depth below the top: the "cracked area"."""
+    import numpy as np
+    out = dict(startedOffMax=0.0, startedOffRms=0.0, startedDepthMax=0.0)
+    if not d.get('damage'):
+        return out
+    P = np.array(d['Points'])
+    C = P.reshape(-1, int(d['offsets'][0]), 3).mean(axis=1)
+    off = np.abs(C[:, 0]) if up == 1 else np.hypot(C[:, 0], C[:, 1])
+    hit = np.array(d['damage']) > 0
+    if hit.any():
+        out.update(startedOffMax=float(off[hit].max()),
+                   startedOffRms=float(np.sqrt(np.mean(off[hit]**2))),
+                   startedDepthMax=float(P[:, up].max() - C[hit, up].min()))
+    return out
+
+
 def control(case, key, default=0.0):
     text = open(os.path.join(case, 'system', 'controlDict')).read()
     m = re.search(r'\b' + key + r'\s+([-+0-9.eE]+)\s*;', text)
@@ -230,27 +250,8 @@ def results(case='.'):
             m = re.search(r'\bft\s+([-+0-9.eE]+)\s*;', open(rf).read())
             r['ft'] = float(m.group(1)) if m else 0.0
     xsOver = []
-    # Where the cracks started: the elements with damage > 0 (their largest
-    # joint damage) in the last solid frame; their off-axis extent (2D |x|,
-    # 3D r; largest and root-mean-square) and depth below the top: the
-    # "cracked area"
     r.update(startedOffMax=0.0, startedOffRms=0.0, startedDepthMax=0.0)
-    frames = glob.glob(os.path.join(case, 'VTK', 'fdemSolid', '*.vtu'))
-    frames.sort(key=lambda f: int((re.findall(r'(\d+)\.vtu$', f) or ['-1'])[0]))
-    if frames:
-        d = read_vtu(frames[-1])
-        if d.get('damage') and d.get('Points'):
-            import numpy as np
-            P = np.array(d['Points'])
-            nv = int(d['offsets'][0])
-            C = P.reshape(-1, nv, 3).mean(axis=1)
-            up, _ = geometry(d['Points'])
-            off = np.abs(C[:, 0]) if up == 1 else np.hypot(C[:, 0], C[:, 1])
-            hit = np.array(d['damage']) > 0
-            if hit.any():
-                r['startedOffMax'] = float(off[hit].max())
-                r['startedOffRms'] = float(np.sqrt(np.mean(off[hit]**2)))
-                r['startedDepthMax'] = float(P[:, up].max() - C[hit, up].min())
+    lastFrame = -1.0
     r.update(recoveredTension=0.0, recoveredTensionTime=0.0,
              recoveredTensionX=0.0, recoveredTensionDepth=0.0,
              recoveredRatio=0.0)
@@ -272,6 +273,9 @@ def results(case='.'):
         r['offAxis'] = 'x' if up == 1 else 'r'
         yTop = max(p[up] for p in P)
         t = d.get('TimeValue', [0.0])[0]
+        if t > lastFrame:
+            lastFrame = t
+            r.update(started_extent(d, up))
         b = 0
         for e, o in enumerate(offs):
             if s1[e] > 0.5*r['ft'] > 0 or s1[e] > r['peakTension']:
