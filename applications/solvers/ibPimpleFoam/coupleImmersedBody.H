@@ -7,8 +7,14 @@
 immersedBodyConverged = true;
 for (label i = 0; i < runTime.functionObjects().size(); ++i)
 {
-    auto* solid =
-        dynamic_cast<functionObjects::fdemSolid*>(&runTime.functionObjects()[i]);
+    // A function object with write or execute controls is wrapped in a
+    // timeControl: the solid is its filter
+    functionObject* fo = &runTime.functionObjects()[i];
+    if (auto* tc = dynamic_cast<functionObjects::timeControl*>(fo))
+    {
+        fo = const_cast<functionObject*>(&tc->filter());
+    }
+    auto* solid = dynamic_cast<functionObjects::fdemSolid*>(fo);
     if (solid && solid->stronglyCoupled())
     {
         immersedBodyConverged = solid->subIterate() && immersedBodyConverged;

@@ -129,6 +129,7 @@ See also
 #include "zeroGradientFvPatchFields.H"
 #include "immersedBodyForce.H"
 #include "fdemSolid.H"
+#include "timeControlFunctionObject.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

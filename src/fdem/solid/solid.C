@@ -413,7 +413,11 @@ bool fdem::solid::contactActive() const
 
 double fdem::solid::stableTimeStep() const
 {
-    return safetyFactor_*(contactActive() ? dtCriticalContact_ : dtCritical_);
+    return safetyFactor_*
+    (
+        (contactActive() || (contact_ && contactStepAlways_))
+      ? dtCriticalContact_ : dtCritical_
+    );
 }
 
 

@@ -208,6 +208,11 @@ public:
         //- Largest node speed [m/s]; infinity if any is not finite
         double maxNodeSpeed() const;
 
+        //- Take the stable step with contact active from now on, whether
+        //  or not it is (the same steps for every pass of a strongly
+        //  coupled step, whatever breaks in it)
+        void setContactStepAlways(bool on) { contactStepAlways_ = on; }
+
         //- One explicit step of dt [s]; throws fdem::error if
         //  dt > stableTimeStep() or dt <= 0
         void step(double dt);
@@ -529,6 +534,7 @@ private:
         double dtCritical_;
         double dtCriticalContact_ = 0;
         double safetyFactor_;
+        bool contactStepAlways_ = false;
 
         double time_;
         long nSteps_;

@@ -274,12 +274,10 @@ Foam::functionObjects::fdemSolid::fdemSolid
     strong_(false),
     maxIterations_(1),
     tolerance_(1e-3),
-    relaxation_(0.5),
     iterationStep_(-1),
     iteration_(0),
     lastSubSteps_(0),
     lastResidual_(0),
-    omega_(0.5),
     nIterationsTotal_(0),
     nUnconverged_(0),
     maxIterationsSeen_(0)
@@ -417,6 +415,19 @@ void Foam::functionObjects::fdemSolid::readCouplingScheme
             << exit(FatalIOError);
     }
     strong_ = (scheme == "strong");
+    // Every pass of a step takes the same solid steps
+    solid_->setContactStepAlways(strong_);
+    if (strong_ && writeToFile())
+    {
+        iterationsFile_ = createFile("couplingIterations");
+        OFstream& o = iterationsFile_();
+        writeHeader(o, "Strong coupling: each iteration's relative force residual");
+        writeCommented(o, "Time");
+        writeTabbed(o, "iteration");
+        writeTabbed(o, "residual");
+        writeTabbed(o, "nCracks");
+        o << endl;
+    }
     const dictionary sub = dict.subOrEmptyDict("strongCouplingCoeffs");
     maxIterations_ = sub.getOrDefault<label>("maxIterations", 20);
     if (maxIterations_ < 1)
@@ -427,20 +438,14 @@ void Foam::functionObjects::fdemSolid::readCouplingScheme
             << " scheme)" << exit(FatalIOError);
     }
     tolerance_ = fdemProperties::getAboveOrDefault(sub, "tolerance", 1e-3, 0);
-    relaxation_ = fdemProperties::getAboveOrDefault(sub, "relaxation", 0.5, 0);
-    if (relaxation_ > 1)
-    {
-        FatalIOErrorInFunction(dict)
-            << "entry 'relaxation' = " << relaxation_ << " in " << sub.name()
-            << ": allowed 0 < relaxation <= 1 (the first Aitken factor)"
-            << exit(FatalIOError);
-    }
+    acceleration_.reset(new couplingAcceleration(sub));
     if (strong_)
     {
         Info<< type() << ' ' << name() << ": strong coupling, up to "
             << maxIterations_ << " iterations a step to a relative force"
-            << " residual of " << tolerance_ << " (Aitken, from "
-            << relaxation_ << ")" << nl << endl;
+            << " residual of " << tolerance_ << " ("
+            << acceleration_->methodName() << ", first relaxation "
+            << acceleration_->relaxation() << ")" << nl << endl;
     }
 }
 
@@ -507,80 +512,66 @@ bool Foam::functionObjects::fdemSolid::subIterate()
     const label nNodes = solid_->nNodes();
     const int dim = solid_->dim();
 
-    // The fluid's force on the solid as it is now (iteration 0: at the
-    // step's start, as the fluid saw it; then at the last iterate, which
-    // the fluid saw mapped)
-    clockTime timer;
-    coupling_->applyFluidForces(*solid_);
-    forcesWall_ += timer.timeIncrement();
-    std::array<std::vector<double>, 3> F;
-    F[0] = solid_->externalForceX();
-    F[1] = solid_->externalForceY();
-    F[2] = solid_->externalForceZ();
-
+    // The fluid's force on the solid as it is now (the first call of a
+    // step: at its start, as the fluid saw it; then at the last iterate,
+    // which the fluid saw mapped)
+    // The cracks loaded are those of the step's start: one set of faces
+    // for all its passes (a face that appears in one pass and not in
+    // another would leave no fixed point)
     const bool first = (iterationStep_ != time_.timeIndex());
     if (first)
     {
+        nCracksAtStep_ = label(solid_->cracks().size());
+    }
+    clockTime timer;
+    coupling_->applyFluidForces(*solid_, nCracksAtStep_);
+    forcesWall_ += timer.timeIncrement();
+    std::vector<double> H(size_t(dim)*nNodes);
+    const std::vector<double>* f[3] =
+        {&solid_->externalForceX(), &solid_->externalForceY(), &solid_->externalForceZ()};
+    for (int c = 0; c < dim; ++c)
+    {
+        std::copy(f[c]->begin(), f[c]->end(), H.begin() + size_t(c)*nNodes);
+    }
+
+    if (first)
+    {
+        // The first pass takes the fluid's force as it is: one pass is
+        // the explicit (staggered) scheme
         iterationStep_ = time_.timeIndex();
         iteration_ = 0;
+        lastResidual_ = 0;
         solid_->saveState();
-        for (auto& c : applied_) c.assign(nNodes, 0.0);
-        for (auto& c : residual_) c.assign(nNodes, 0.0);
-        omega_ = relaxation_;
+        acceleration_->start();
+        applied_ = H;
     }
     else
     {
-        // Residual r = F - F_applied, converged when small against F
-        scalar r2 = 0, f2 = 0, dr = 0, drr = 0;
-        std::array<std::vector<double>, 3> r;
-        for (int c = 0; c < dim; ++c)
+        lastResidual_ = acceleration_->update(applied_, H);
+        if (iterationsFile_.valid())
         {
-            r[c].resize(nNodes);
-            for (label n = 0; n < nNodes; ++n)
-            {
-                r[c][n] = F[c][n] - applied_[c][n];
-                r2 += r[c][n]*r[c][n];
-                f2 += F[c][n]*F[c][n];
-                const scalar d = r[c][n] - residual_[c][n];
-                dr += residual_[c][n]*d;
-                drr += d*d;
-            }
+            OFstream& o = iterationsFile_();
+            writeCurrentTime(o);
+            o << tab << iteration_ << tab << lastResidual_ << tab
+              << solid_->cracks().size() << endl;
         }
-        lastResidual_ = Foam::sqrt(r2/max(f2, VSMALL));
         if (lastResidual_ <= tolerance_ || iteration_ >= maxIterations_)
         {
             if (lastResidual_ > tolerance_)
             {
                 ++nUnconverged_;
             }
-            solid_->setExternalForces(applied_);
             return true;
-        }
-
-        // Aitken: omega_k = -omega_k-1 r_k-1.(r_k - r_k-1)/|r_k - r_k-1|^2
-        // (from the second relaxed iterate on), kept in (0, 1]
-        if (iteration_ > 1 && drr > 0)
-        {
-            omega_ = min(max(-omega_*dr/drr, 1e-3), 1.0);
-        }
-        for (int c = 0; c < dim; ++c)
-        {
-            for (label n = 0; n < nNodes; ++n)
-            {
-                applied_[c][n] += omega_*r[c][n];
-            }
-            residual_[c] = r[c];
         }
         solid_->restoreState();
     }
 
-    // The first pass takes the fluid's force as it is: one pass is the
-    // explicit (staggered) scheme
-    if (first)
+    std::array<std::vector<double>, 3> F;
+    for (int c = 0; c < dim; ++c)
     {
-        for (int c = 0; c < dim; ++c) applied_[c] = F[c];
+        F[c].assign(applied_.begin() + size_t(c)*nNodes, applied_.begin() + size_t(c + 1)*nNodes);
     }
-    solid_->setExternalForces(applied_);
+    solid_->setExternalForces(F);
     ++iteration_;
     ++nIterationsTotal_;
     lastSubSteps_ = advanceSolid(target);
@@ -698,6 +689,18 @@ bool Foam::functionObjects::fdemSolid::end()
             << wall - solidWall_ - forcesWall_ - mappingWall_;
     }
     Info<< " s" << nl;
+    if (solid_->flowPtr())
+    {
+        const fdem::flowStatistics& st = solid_->flowPtr()->statistics();
+        Info<< "    of it the water in the rock: per-step pressures and forces "
+            << st.stepWall << " s, " << st.nSolves << " flow solves "
+            << st.solveWall << " s" << nl;
+        if (wall > 0)
+        {
+            Info<< "    shares: water per step " << 100*st.stepWall/wall
+                << " %, flow solves " << 100*st.solveWall/wall << " %" << nl;
+        }
+    }
     if (strong_ && time_.timeIndex() > 0)
     {
         Info<< "    strong coupling: " << nIterationsTotal_ << " solid passes"

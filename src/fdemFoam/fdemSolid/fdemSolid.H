@@ -23,10 +23,13 @@ Description
     added mass (a loosened fragment, pulled by the water) cannot follow.
     ibPimpleFoam then calls subIterate() after each pass of its PIMPLE
     loop: the solid goes back to the step's start and is advanced again
-    with the new fluid force, relaxed by Aitken's method (as preCICE and
-    solids4foam relax the interface), and mapped, and the fluid solved
+    with the new fluid force, updated by a quasi-Newton method or Aitken's
+    relaxation (as preCICE and solids4foam update the interface), and
+    mapped, and the fluid solved
     again, until the relative change of the force is below the
-    tolerance. One pass is the explicit scheme.
+    tolerance. One pass is the explicit scheme. The update is Aitken's
+    relaxation or the interface quasi-Newton IQN-ILS
+    (Foam::couplingAcceleration).
 
     Output:
       - postProcessing/<name>/<startTime>/energy.dat: time, kinetic,
@@ -95,7 +98,7 @@ Usage
         mapInterval  | map the solid every N-th step (coupled) | no      | 1
         mapping      | solid -> fluid mapping (coupled), see solidToFluidMapping | no | { model exactOverlap; }
         couplingScheme | explicit (staggered, once a step) or strong (the solid advanced again within the step until the fluid force on it converges; ibPimpleFoam) | no | explicit
-        strongCouplingCoeffs | maxIterations (>= 1), tolerance (relative force residual, > 0), relaxation (first Aitken factor, in (0, 1]) | no | 20, 1e-3, 0.5
+        strongCouplingCoeffs | method (IQNILS or aitken, Foam::couplingAcceleration), maxIterations (>= 1), tolerance (relative force residual, > 0), relaxation (the first update's factor, in (0, 1]) | no | IQNILS, 20, 1e-3, 0.5
     \endtable
 
 See also
@@ -120,6 +123,7 @@ SourceFiles
 #include "fdemProperties.H"
 #include "solidVtkOutput.H"
 #include "fluidCoupling.H"
+#include "couplingAcceleration.H"
 #include "solid.H"
 
 #include <memory>
@@ -161,6 +165,7 @@ class fdemSolid
         autoPtr<OFstream> cracksFile_;
         autoPtr<OFstream> fragmentsFile_;
         autoPtr<OFstream> flowFile_;
+        autoPtr<OFstream> iterationsFile_;
 
         //- Cracks when the fragments were last found, and what was found:
         //  fragments change only when joints break
@@ -191,24 +196,25 @@ class fdemSolid
         // Strong coupling (sub-iterations, Aitken-relaxed fluid force)
 
             //- Strongly coupled; most iterations a step, relative force
-            //  residual to converge to, first relaxation factor
+            //  residual to converge to, the iteration's update
             bool strong_;
             label maxIterations_;
             scalar tolerance_;
-            scalar relaxation_;
+            std::unique_ptr<couplingAcceleration> acceleration_;
 
             //- Time index of the step being iterated, its iterations, the
-            //  solid sub-steps of its last pass, its last residual and
-            //  relaxation factor
+            //  solid sub-steps of its last pass, its last residual
             label iterationStep_;
             label iteration_;
             int lastSubSteps_;
             scalar lastResidual_;
-            scalar omega_;
 
-            //- The relaxed force applied, and the last residual, per node
-            std::array<std::vector<double>, 3> applied_;
-            std::array<std::vector<double>, 3> residual_;
+            //- The force applied (x, then y, then z of every node)
+            std::vector<double> applied_;
+
+            //- Cracks at the step's start: the ones whose faces are
+            //  loaded in all its passes
+            label nCracksAtStep_ = 0;
 
             //- Solid passes in all, steps ended unconverged, most
             //  iterations in a step

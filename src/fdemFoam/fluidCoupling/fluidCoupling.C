@@ -230,7 +230,11 @@ void Foam::fluidCoupling::updateAddedMass
 }
 
 
-void Foam::fluidCoupling::applyFluidForces(fdem::solid& solid)
+void Foam::fluidCoupling::applyFluidForces
+(
+    fdem::solid& solid,
+    const label nCracks
+)
 {
     solid.clearExternalForces();
     solid.clearWetted();
@@ -284,8 +288,12 @@ void Foam::fluidCoupling::applyFluidForces(fdem::solid& solid)
     // their water pressure is the flow's boundary condition only
     const int nv = dim + 1;
     label face = label(facets.size());
-    for (const fdem::crack& cr : solid.cracks())
+    const label nLoaded =
+        nCracks < 0 ? label(solid.cracks().size())
+      : min(nCracks, label(solid.cracks().size()));
+    for (label ic = 0; ic < nLoaded; ++ic)
     {
+        const fdem::crack& cr = solid.cracks()[ic];
         const bool load = !solid.crackFlowLoads(cr.joint);
         const std::array<int, 6> jn = solid.jointNodes(cr.joint);
         for (int side = 0; side < 2; ++side)

@@ -172,8 +172,9 @@ public:
 
     // Member Functions
 
-        //- Set the solid's external forces from the fluid (step 1)
-        void applyFluidForces(fdem::solid& solid);
+        //- Set the solid's external forces from the fluid (step 1), on
+        //  the faces of the first nCracks broken joints (< 0: all)
+        void applyFluidForces(fdem::solid& solid, label nCracks = -1);
 
         //- Give the detached fragments their added mass (after fragments
         //  changed)

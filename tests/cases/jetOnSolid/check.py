@@ -9,7 +9,14 @@ Checks:
   last third of the run;
 - the mapped solid volume: the conservation of alphaSolid, 0.5 %;
 - the coupled solid stays quiet: its kinetic energy at the end below 1 %
-  of its elastic energy (no added-mass instability).
+  of its elastic energy (no added-mass instability);
+- strongConverges: strongly coupled (couplingScheme strong, IQN-ILS,
+  tolerance 1e-3), every step ends converged within maxIterations;
+- strongSameForce: its force over the last third within 1 % of the
+  explicit run's (the steady jet does not depend on the scheme).
+- badRelaxationRefused, badMethodRefused: strongCouplingCoeffs with
+  relaxation 1.5 or method newton stop with a FatalIOError naming the
+  entry, the value and what is allowed.
 """
 import glob
 import os
@@ -20,8 +27,8 @@ from foamCase import checks, dat_rows
 run = sys.argv[1]
 c = checks('jetOnSolid')
 
-def table(name):
-    return dat_rows(glob.glob(os.path.join(run, 'postProcessing/fdemSolid/*', name))[0])
+def table(name, case=run):
+    return dat_rows(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*', name))[0])
 
 cp = table('coupling.dat')
 tail = cp[2 * len(cp) // 3:]
@@ -34,4 +41,21 @@ c.true('alphaConservation', err <= 5e-3,
 en = table('energy.dat')[-1]
 c.true('quietSolid', en['kinetic'] <= 0.01 * en['elastic'],
        f'kinetic {en["kinetic"]:.3g} J vs elastic {en["elastic"]:.3g} J at the end (tol 1 %)')
+st = table('coupling.dat', os.path.join(run, 'strong'))
+its = [r['nIterations'] for r in st]
+worst = max(r['residual'] for r in st)
+c.true('strongConverges', worst <= 1e-3 and max(its) < 20,
+       f'{len(st)} steps: {sum(its)} solid passes ({sum(its)/len(st):.2f} a step, '
+       f'at most {max(its)}), worst last residual {worst:.3g} (tol 1e-3)')
+tailS = st[2 * len(st) // 3:]
+FyS = sum(r['Fy'] for r in tailS) / len(tailS)
+c.close('strongSameForce', FyS, Fy, 0.01, unit=' N/m')
+for name, needle in (('badRelaxation', ("'relaxation' = 1.5", 'allowed 0 < relaxation <= 1')),
+                     ('badMethod', ("'method' = newton", 'allowed aitken, IQNILS'))):
+    bad = os.path.join(run, name)
+    status = int(open(os.path.join(bad, 'exitStatus')).read())
+    log = open(os.path.join(bad, 'log.ibPimpleFoam')).read()
+    ok = status != 0 and 'FOAM FATAL IO ERROR' in log and all(n in log for n in needle)
+    c.true(f'{name}Refused', ok,
+           f'exit status {status}; FatalIOError names the entry, value, allowed: {ok}')
 c.exit()

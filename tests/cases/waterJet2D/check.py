@@ -46,6 +46,20 @@ fail. Checked:
   VTK series has a frame there (measured: stops at 80.9 us);
 - badMaxSpeedRefused: maxSpeed -1 is refused (non-zero exit, a
   FatalIOError naming the entry, the value and what is allowed).
+
+With the water in the rock (<rock>Water: the tutorial's default, pores
+drained by Darcy-Forchheimer with each rock's permeability, water along
+the damaged and broken joints by the cubic law; README.md):
+- waterDeepens: Gildehaus' cracks started reach deeper below the jet
+  than dry (the report's pore-pressure cases: cracks over a wider area
+  beneath the jet; measured 7.1 mm against 0.63 mm);
+- waterDortmundBelow: Dortmund (k 2e-16 m^2) starts fewer cracks than
+  Gildehaus (1e-12 m^2) (measured 56 against 316);
+- waterBasaltNoRemoval: basalt breaks no joint and loses nothing;
+- waterConserved: the water in the rock is what came in plus what the
+  cracks took up at joining, to 1e-9 of it (flow.dat), every rock;
+- <rock>WaterReachedEnd, waterQuiet (energy balance, the water's work
+  booked, within 5 % of the external work, every rock).
 """
 import os
 import re
@@ -131,4 +145,35 @@ ok = status != 0 and 'FOAM FATAL IO ERROR' in log and \
     "'maxSpeed' = -1" in log and 'allowed > 0' in log
 c.true('badMaxSpeedRefused', ok,
        f"exit status {status}; FatalIOError names entry, value, allowed: {ok}")
+
+# The water in the rock
+w = {rock: results(os.path.join(run, rock + 'Water'))
+     for rock in ('gildehaus', 'dortmund', 'basalt')}
+for rock, v in w.items():
+    print(f"    {rock} with water: {v['started']} cracks started, "
+          f"{v['startedDepthMax']*1e3 if v['started'] else 0:.2f} mm deep, "
+          f"{v['cracks']} broken, detached {v['detached']*1e6:.3g} mm2, "
+          f"eroded {v['eroded']*1e6:.3g} mm2, wall {v['wall']:.0f} s")
+gw, dw, bw = w['gildehaus'], w['dortmund'], w['basalt']
+c.true('waterDeepens', gw['started'] > 0 and g['started'] > 0
+       and gw['startedDepthMax'] > 2*g['startedDepthMax'],
+       f"Gildehaus cracks started to {gw['startedDepthMax']*1e3:.2f} mm with "
+       f"water, {g['startedDepthMax']*1e3:.2f} mm dry (need twice as deep)")
+c.true('waterDortmundBelow', dw['started'] < gw['started'],
+       f"cracks started with water: Dortmund {dw['started']}, Gildehaus "
+       f"{gw['started']} (need Dortmund fewer)")
+c.true('waterBasaltNoRemoval', bw['cracks'] == 0 and bw['detached'] == 0,
+       f"basalt with water: {bw['cracks']} broken, detached "
+       f"{bw['detached']*1e6:.3g} mm2 (need none)")
+worstW = 0
+for rock in w:
+    fl = table(os.path.join(run, rock + 'Water'), 'flow.dat')[-1]
+    inflow, added, stored = fl[6], fl[7], fl[8]
+    worstW = max(worstW, abs(stored - inflow - added)/max(abs(stored), abs(inflow), 1e-30))
+c.true('waterConserved', worstW <= 1e-9,
+       f"max |stored - inflow - added|/stored over the rocks = {worstW:.3g} (tol 1e-9)")
+reached_end(c, {k + 'Water': v for k, v in w.items()}, endTime)
+worstE = max(energy_balance(run, rock + 'Water') for rock in w)
+c.true('waterQuiet', worstE <= 0.05,
+       f"max |energy balance|/external work with water = {worstE:.3g} (tol 0.05)")
 c.exit()

@@ -12,10 +12,12 @@ pressure a constant added onto the fluid's load, the water pulling at most
 0.1 MPa below it (cavitation ambient), pore-pressure transients from zero
 (eq. 9; poreStart zero). Cracks are the report's (summary.py: cracks
 started, joints past the failure criterion, broken or softening); none
-breaks through in 120 us (tests/cases/waterJet2D). Measured (default
-mesh, 120 us), all tensile: Case 4 2 (beside the jet, |x| ~ 6 mm,
-0.24 mm deep), Case 5 0, Case 6 95 (beneath the jet, |x| <= 2.8 mm, to
-4.0 mm deep), Case 7 66; Case 5 with the vapour bound 20. With pore
+breaks through in 120 us (tests/cases/waterJet2D). The water enters the
+damaged joints (waterJet2D's crack flow, on by default); pore pressure on
+is biotUndrained (pore=undrained). Measured (default mesh, 120 us), all
+tensile: Case 4 2 (beside the jet, |x| ~ 6 mm, 0.24 mm deep), Case 5 1,
+Case 6 134 (beneath the jet, |x| <= 3.0 mm, to 4.7 mm deep), Case 7 100;
+Case 5 with the vapour bound 17. With pore
 pressure on, the jet's compression raises p (undrained, B = 0.85) under
 the impact and the joints fail on the effective stress sigma_n + alpha p
 (Terzaghi): cracks start beneath the jet where the total stress is
@@ -32,7 +34,7 @@ compressive. Checked:
 - poreWidens: pore pressure on starts cracks over a larger, deeper area
   at both back pressures: more cracks (Case 6 than 4, Case 7 than 5) and
   reaching deeper below the top (Case 6 than 4). The report's "slightly"
-  is not checked: the model's effect is large (95 against 2);
+  is not checked: the model's effect is large (134 against 2);
 - vapourBoundPulls: with the water pulling down to the absolute vapour
   pressure (cavitation vapour, minPressure -0.1 MPa gauge) instead, the
   2.5 MPa of back pressure lets the start-up vortex pull 2.6 MPa below the

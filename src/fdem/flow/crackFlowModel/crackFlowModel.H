@@ -65,9 +65,13 @@ public:
     //- Name of the model
     virtual std::string type() const = 0;
 
-    //- Hydraulic aperture [m] of a crack of normal opening delta_n [m]
-    //  (negative: closed, pressed together)
+    //- Aperture [m] of the water a crack of normal opening delta_n [m]
+    //  holds (negative: closed, pressed together): its storage
     virtual double aperture(double deltaN) const = 0;
+
+    //- Hydraulic aperture [m] that conducts along a crack of opening
+    //  delta_n and damage D (1 broken): its transmissivity's
+    virtual double conductingAperture(double deltaN, double D) const = 0;
 
     //- Smallest aperture [m] (a closed crack's): sets the stiffness of
     //  the crack water, K_f/w, for the stable time step

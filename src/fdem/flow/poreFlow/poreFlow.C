@@ -11,6 +11,7 @@
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 
@@ -31,6 +32,15 @@ struct fdem::poreFlow::linearSolver
 
 namespace
 {
+
+//- Seconds since t0, and t0 set to now
+double lap(std::chrono::steady_clock::time_point& t0)
+{
+    const auto t = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(t - t0).count();
+    t0 = t;
+    return s;
+}
 
 //- Union-find root with path halving
 int findRoot(std::vector<int>& parent, int i)
@@ -302,6 +312,7 @@ void fdem::poreFlow::saveState(state& s) const
     s.wetList = wetList_;
     s.pairOpening = pairOpening_;
     s.pushShare = pushShare_;
+    s.crackDamage = crackDamage_;
     s.inSystem = inSystem_;
     s.W = W_;
     s.C = C_;
@@ -324,6 +335,7 @@ void fdem::poreFlow::restoreState(const state& s)
     wetList_ = s.wetList;
     pairOpening_ = s.pairOpening;
     pushShare_ = s.pushShare;
+    crackDamage_ = s.crackDamage;
     inSystem_ = s.inSystem;
     W_ = s.W;
     C_ = s.C;
@@ -521,8 +533,10 @@ void fdem::poreFlow::pressures()
 
 void fdem::poreFlow::update(const std::array<std::vector<double>, 3>& x)
 {
+    auto t0 = std::chrono::steady_clock::now();
     capacity(x);
     pressures();
+    stats_.stepWall += lap(t0);
 }
 
 
@@ -536,8 +550,9 @@ void fdem::poreFlow::forces
 (
     const std::array<std::vector<double>, 3>& x,
     std::array<std::vector<double>, 3>& f
-) const
+)
 {
+    auto t0 = std::chrono::steady_clock::now();
     for (auto& c : f) std::fill(c.begin(), c.end(), 0.0);
     const int nv = dim_ + 1;
     const int nD = int(drained_.size());
@@ -587,6 +602,7 @@ void fdem::poreFlow::forces
     }
 
     if (dim_ == 2) crackForces<2>(x, f); else crackForces<3>(x, f);
+    stats_.stepWall += lap(t0);
 }
 
 
@@ -664,6 +680,7 @@ bool fdem::poreFlow::wetNewCracks(const std::vector<double>& damage)
         wet_[j] = 1;
         wetList_.push_back(j);
         pushShare_.push_back(0);
+        crackDamage_.push_back(0);
         added = true;
         for (int p = 0; p < dim_; ++p)
         {
@@ -686,7 +703,12 @@ void fdem::poreFlow::solve
     const std::vector<double>& damage
 )
 {
+    auto t0 = std::chrono::steady_clock::now();
+    const double stepWall = stats_.stepWall;
     if (dim_ == 2) solveDim<2>(x, dt, damage); else solveDim<3>(x, dt, damage);
+    // The solve's own updates are the solve's
+    stats_.solveWall += lap(t0) - (stats_.stepWall - stepWall);
+    stats_.stepWall = stepWall;
 }
 
 
@@ -718,7 +740,8 @@ void fdem::poreFlow::solveDim
         (
             biotAlpha_[jn[j*Dim*2]/nvE] + biotAlpha_[jn[j*Dim*2 + 1]/nvE]
         );
-        pushShare_[c] = a + (1 - a)*std::min(std::max(damage[j], 0.0), 1.0);
+        crackDamage_[c] = std::min(std::max(damage[j], 0.0), 1.0);
+        pushShare_[c] = a + (1 - a)*crackDamage_[c];
     }
     capacity(x);
     std::vector<char> touched(nPoints_, 0);
@@ -796,7 +819,10 @@ void fdem::poreFlow::solveDim
         double w3 = 0;
         for (int p = 0; p < Dim; ++p)
         {
-            const double w = crackModel_->aperture(pairOpening_[c*Dim + p]);
+            const double w = crackModel_->conductingAperture
+            (
+                pairOpening_[c*Dim + p], crackDamage_[c]
+            );
             w3 += crackModel_->transmissivity(w, mu)/Dim;
         }
         std::array<int, 3> pt{{-1, -1, -1}};

@@ -45,7 +45,8 @@ Description
 
     K = sum_e (k_e/mu) V_e grad N grad N (matrix) + sum_c T(w_c) A_c
     grad_s N grad_s N (cracks, along the facet; T = w^3/(12 mu) for the
-    cubic law), W updated from the solution. Between solves the pressures
+    cubic law, w the conducting aperture of the crack's opening and
+    damage), W updated from the solution. Between solves the pressures
     follow the volume changes at fixed W (the undrained split of Kim,
     Tchelepi and Juanes 2011: stable). Water is conserved to round-off:
     the W of the free points changes only by the flux from the wetted
@@ -127,6 +128,11 @@ struct flowStatistics
     //- Largest crack pressure and largest pore pressure [Pa]
     double maxCrackPressure = 0;
     double maxPorePressure = 0;
+
+    //- Wall time [s] in the per-step work (undrained pressures, the
+    //  water's forces) and in the implicit solves
+    double stepWall = 0;
+    double solveWall = 0;
 };
 
 
@@ -201,6 +207,9 @@ class poreFlow
             //  damage at the last solve. A crack just started is pushed
             //  as the porous rock was (alpha p), a broken one fully
             std::vector<double> pushShare_;
+
+            //- Damage of each wet crack at the last solve (wetList_ order)
+            std::vector<double> crackDamage_;
 
             //- Biot's alpha of every element (0 without pore pressure)
             std::vector<double> biotAlpha_;
@@ -340,7 +349,7 @@ public:
         (
             const std::array<std::vector<double>, 3>& x,
             std::array<std::vector<double>, 3>& f
-        ) const;
+        );
 
         //- Count a solid step of dt; solves when 'interval' steps are
         //  done (damage(): the joints' damage, 0 intact, 1 broken, asked
@@ -376,7 +385,7 @@ public:
         {
             std::vector<char> wet;
             std::vector<int> wetList;
-            std::vector<double> pairOpening, pushShare;
+            std::vector<double> pairOpening, pushShare, crackDamage;
             std::vector<char> inSystem;
             std::vector<double> W, C, S, p, pElement, lnJ;
             std::vector<double> effectiveMobility, kVal, wettedFlux;
