@@ -76,6 +76,16 @@ class checks:
     def true(self, label, ok, detail):
         self.report(ok, f'{label}: {detail}')
 
+    def refused(self, label, case, log, needles, banner='FOAM FATAL'):
+        """Assert a bad-input run (its exit status in case/exitStatus, its
+        output in case/log) stopped non-zero with an OpenFOAM fatal error
+        (banner) whose text holds every one of needles."""
+        status = int(open(os.path.join(case, 'exitStatus')).read())
+        text = open(os.path.join(case, log)).read()
+        ok = status != 0 and banner in text and all(n in text for n in needles)
+        self.report(ok, f'{label}: exit status {status}; {banner} naming '
+                        f'{list(needles)}: {ok}')
+
     def report(self, ok, text):
         if not ok:
             self.failed += 1

@@ -23,3 +23,7 @@
             << " writeControl writeTime; } }" << exit(FatalIOError);
     }
 }
+
+// Built now: one that could not be built stops the run (OpenFOAM would
+// turn its error into a warning and run the time loop without it)
+functionObjects::fdemSolid::checkLoaded(runTime);

@@ -24,6 +24,7 @@ Usage
 
 #include "argList.H"
 #include "Time.H"
+#include "fdemSolid.H"
 
 using namespace Foam;
 

@@ -5,18 +5,17 @@
 // coupled solid this is one pass: the explicit scheme, the solid advanced
 // by its function object after the step.
 immersedBodyConverged = true;
-for (label i = 0; i < runTime.functionObjects().size(); ++i)
 {
-    // A function object with write or execute controls is wrapped in a
-    // timeControl: the solid is its filter
-    functionObject* fo = &runTime.functionObjects()[i];
-    if (auto* tc = dynamic_cast<functionObjects::timeControl*>(fo))
+    UPtrList<functionObjects::fdemSolid> solids
+    (
+        functionObjects::fdemSolid::loaded(runTime)
+    );
+    forAll(solids, i)
     {
-        fo = const_cast<functionObject*>(&tc->filter());
-    }
-    auto* solid = dynamic_cast<functionObjects::fdemSolid*>(fo);
-    if (solid && solid->stronglyCoupled())
-    {
-        immersedBodyConverged = solid->subIterate() && immersedBodyConverged;
+        if (solids[i].stronglyCoupled())
+        {
+            immersedBodyConverged =
+                solids[i].subIterate() && immersedBodyConverged;
+        }
     }
 }

@@ -155,6 +155,7 @@ int main(int argc, char *argv[])
     #include "createUfIfPresent.H"
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
+    #include "createFdemSolid.H"
 
     turbulence->validate();
 

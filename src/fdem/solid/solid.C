@@ -14,6 +14,7 @@
 #include "error.H"
 #include "contact.H"
 #include "poreFlow.H"
+#include "stateArchive.H"
 
 #include <Eigen/Dense>
 
@@ -343,6 +344,133 @@ void fdem::solid::restoreState()
     for (size_t i = 0; i < s.bcForce.size(); ++i) bcs_->bc_[i].force = s.bcForce[i];
     if (contact_) contact_->restoreState(*s.contactState);
     if (flow_) flow_->restoreState(s.flowState);
+}
+
+
+// * * * * * * * * * * * * * * * * Restart  * * * * * * * * * * * * * * * * //
+
+namespace
+{
+    //- The state format; a change of the list below changes it
+    const char* const stateVersion = "fdemSolidState 1";
+}
+
+
+template<class Archive>
+void fdem::solid::transferState(Archive& ar)
+{
+    ar.section("motion");
+    ar(x_);
+    ar(v_);
+    ar(f_);
+    ar(fExt_);
+    ar(addedMass_);
+    ar(jointForce_);
+    ar(fWater_);
+    ar(time_);
+    ar(nSteps_);
+    ar(energy_);
+    ar(fractureStep_);
+    ar(dtCriticalContact_);
+    ar.section("joints");
+    ar(jointPairState_);
+    ar(jointBreaking_);
+    ar(jointMode_);
+    ar(jointBreakTime_);
+    // The crack records field by field (a struct's padding bytes are
+    // indeterminate: the file would not be the same to the bit)
+    {
+        const size_t n = cracks_.size();
+        std::vector<int> joint(n);
+        std::vector<signed char> mode(n);
+        std::vector<double> time(n);
+        std::vector<std::array<double, 3>> position(n);
+        std::vector<char> interGrain(n);
+        for (size_t i = 0; i < n; ++i)
+        {
+            const crack& c = cracks_[i];
+            joint[i] = c.joint;
+            mode[i] = c.mode;
+            time[i] = c.time;
+            position[i] = c.position;
+            interGrain[i] = c.interGrain;
+        }
+        ar(joint);
+        ar(mode);
+        ar(time);
+        ar(position);
+        ar(interGrain);
+        cracks_.resize(joint.size());
+        for (size_t i = 0; i < cracks_.size(); ++i)
+        {
+            crack& c = cracks_[i];
+            c.joint = joint[i];
+            c.mode = mode[i];
+            c.time = time[i];
+            c.position = position[i];
+            c.interGrain = interGrain[i];
+        }
+    }
+    ar(nMode_);
+    ar(jointBroken_);
+    ar(jointStateChanged_);
+    ar(elementAlphaP_);
+    // The reactions of the boundary conditions (the same list both ways)
+    std::vector<std::array<double, 3>> bcForce;
+    for (const auto& c : bcs_->bc_) bcForce.push_back(c.force);
+    ar(bcForce);
+    if (bcForce.size() != bcs_->bc_.size())
+    {
+        throw error(msg("restart: ", bcForce.size(), " boundary conditions in"
+            " the state, ", bcs_->bc_.size(), " in this run"));
+    }
+    for (size_t i = 0; i < bcForce.size(); ++i) bcs_->bc_[i].force = bcForce[i];
+    if (contact_)
+    {
+        ar.section("contact");
+        contact_->transferState(ar);
+    }
+    if (flow_)
+    {
+        ar.section("poreWater");
+        flow_->transferState(ar);
+    }
+    ar.section("end");
+}
+
+
+void fdem::solid::writeState(std::ostream& os) const
+{
+    stateWriter ar(os);
+    ar.section(stateVersion);
+    ar(dim_);
+    ar(disc_->nNodes_);
+    ar(disc_->nElements_);
+    ar(disc_->nJoints_);
+    // The list is one for both directions; writing leaves it unchanged
+    const_cast<solid&>(*this).transferState(ar);
+    if (!ar.good())
+    {
+        throw error("solid::writeState: the state could not be written");
+    }
+}
+
+
+void fdem::solid::readState(std::istream& is, const std::string& what)
+{
+    stateReader ar(is, what);
+    ar.section(stateVersion);
+    int dim = 0, nNodes = 0, nElements = 0, nJoints = 0;
+    ar(dim);
+    ar(nNodes);
+    ar(nElements);
+    ar(nJoints);
+    ar.expect(dim, dim_, "dimension");
+    ar.expect(nElements, disc_->nElements_, "elements");
+    ar.expect(nNodes, disc_->nNodes_, "nodes");
+    ar.expect(nJoints, disc_->nJoints_, "joints");
+    transferState(ar);
+    ar.expect(x_[0].size(), size_t(nNodes), "node positions");
 }
 
 

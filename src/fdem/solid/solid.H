@@ -56,6 +56,7 @@ SourceFiles
 #include "jointLaw.H"
 
 #include <array>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -229,6 +230,16 @@ public:
         //  are inputs, not state
         void saveState();
         void restoreState();
+
+        //- Write the whole state for a restart (binary, stateArchive.H):
+        //  positions, velocities, forces, time and step count, energies,
+        //  joint history, cracks, contact pairs and their history, pore
+        //  water, boundary-condition reactions; the mesh's sizes first
+        void writeState(std::ostream& os) const;
+
+        //- Read a state writeState wrote; throws fdem::error (naming
+        //  'what', the file) for another version, mesh or physics
+        void readState(std::istream& is, const std::string& what);
 
         //- Current time [s]
         double time() const { return time_; }
@@ -570,6 +581,9 @@ private:
         template<int Dim> void elementStressDim(stressField& s) const;
         void estimateCriticalStep();
         template<int Dim> void recordBreaking();
+
+        //- The state of writeState/readState: one list for both
+        template<class Archive> void transferState(Archive& ar);
 };
 
 } // End namespace fdem

@@ -6,8 +6,13 @@
 #include "Time.H"
 #include "poreFlow.H"
 #include "addToRunTimeSelectionTable.H"
+#include "timeControlFunctionObject.H"
+#include "stateArchive.H"
+#include "OSspecific.H"
 
+#include <cstdio>
 #include <exception>
+#include <fstream>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -267,6 +272,7 @@ Foam::functionObjects::fdemSolid::fdemSolid
     nSubSteps_(0),
     clock_(),
     startTime_(runTime.startTime().value()),
+    timeOrigin_(startTime_),
     solidWall_(0),
     mappingWall_(0),
     forcesWall_(0),
@@ -288,6 +294,74 @@ Foam::functionObjects::fdemSolid::fdemSolid
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::UPtrList<Foam::functionObjects::fdemSolid>
+Foam::functionObjects::fdemSolid::loaded(const Time& runTime)
+{
+    DynamicList<fdemSolid*> found;
+    const functionObjectList& fos = runTime.functionObjects();
+    for (label i = 0; i < fos.size(); ++i)
+    {
+        const functionObject* fo = &fos[i];
+        if (auto* tc = dynamic_cast<const functionObjects::timeControl*>(fo))
+        {
+            fo = &tc->filter();
+        }
+        if (auto* s = dynamic_cast<const fdemSolid*>(fo))
+        {
+            found.append(const_cast<fdemSolid*>(s));
+        }
+    }
+    UPtrList<fdemSolid> list(found.size());
+    forAll(found, i)
+    {
+        list.set(i, found[i]);
+    }
+    return list;
+}
+
+
+void Foam::functionObjects::fdemSolid::checkLoaded(Time& runTime)
+{
+    // What the first runTime.run() would do; it re-reads the list later
+    // and keeps these objects (their dictionaries unchanged)
+    runTime.functionObjects().start();
+
+    const UPtrList<fdemSolid> solids(loaded(runTime));
+    const dictionary& functions =
+        runTime.controlDict().subOrEmptyDict("functions");
+    wordList missing;
+    for (const entry& e : functions)
+    {
+        if
+        (
+            !e.isDict()
+         || e.dict().getOrDefault<word>("type", "") != typeName
+         || !e.dict().getOrDefault<bool>("enabled", true)
+        )
+        {
+            continue;
+        }
+        bool found = false;
+        forAll(solids, i)
+        {
+            found = found || solids[i].name() == e.keyword();
+        }
+        if (!found)
+        {
+            missing.append(e.keyword());
+        }
+    }
+    if (!missing.empty() && runTime.functionObjects().status())
+    {
+        FatalErrorInFunction
+            << "function object(s) " << missing << " of type " << typeName
+            << " in 'functions' of " << runTime.controlDict().name()
+            << " could not be built (the warning above says why): the run"
+            << " would go on without its solid" << exit(FatalError);
+    }
+}
+
+
 bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
 {
     timeFunctionObject::read(dict);
@@ -298,6 +372,21 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
     if (solid_)
     {
         return true;
+    }
+
+    // A start from a later time continues from the solid's state written
+    // there; without one the intact, unstressed rock at its initial mesh
+    // would come back under a fluid that goes on
+    const fileName restartFile = stateFile(time_.timePath());
+    if (startTime_ != 0 && !isFile(restartFile))
+    {
+        FatalIOErrorInFunction(time_.controlDict())
+            << "start time " << startTime_ << " (entries 'startFrom', "
+            << "'startTime' of " << time_.controlDict().name() << "): the "
+            << "solid's state to restart from, " << restartFile
+            << ", is missing (fdemSolid writes it at the case's write times);"
+            << " allowed: a start at time 0 or at a write time with the"
+            << " solid's state" << exit(FatalIOError);
     }
 
     const word propsName = dict.getOrDefault<word>("properties", "fdemProperties");
@@ -362,6 +451,10 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
     (
         new solidVtkOutput(time_.path(), name(), properties_->vtkAscii())
     );
+    if (startTime_ != 0)
+    {
+        readSolidState(restartFile);
+    }
     vtk_->write(*solid_, time_.value());
     writeFileHeaders();
 
@@ -508,7 +601,7 @@ void Foam::functionObjects::fdemSolid::mapSolid()
 
 bool Foam::functionObjects::fdemSolid::subIterate()
 {
-    const scalar target = time_.value() - startTime_;
+    const scalar target = solidTarget();
     const label nNodes = solid_->nNodes();
     const int dim = solid_->dim();
 
@@ -582,7 +675,7 @@ bool Foam::functionObjects::fdemSolid::subIterate()
 
 bool Foam::functionObjects::fdemSolid::execute()
 {
-    const scalar target = time_.value() - startTime_;
+    const scalar target = solidTarget();
     int nSub = 0;
 
     // Strongly coupled: the sub-iterations advanced and mapped the solid
@@ -655,7 +748,114 @@ bool Foam::functionObjects::fdemSolid::execute()
     }
 
     writeDatFiles();
+    if (time_.writeTime())
+    {
+        writeSolidState();
+    }
     return true;
+}
+
+
+Foam::scalar Foam::functionObjects::fdemSolid::solidTarget() const
+{
+    // One time step on from the solid's own time, unless the case's time
+    // is elsewhere (an execute interval above 1): the case's time is not
+    // the same to the bit after a restart (OpenFOAM takes it from the
+    // time directory's name), the solid's is
+    const scalar target = time_.value() - timeOrigin_;
+    const scalar next = solid_->time() + time_.deltaTValue();
+    return mag(target - next) <= 1e-9*time_.deltaTValue() ? next : target;
+}
+
+
+Foam::fileName Foam::functionObjects::fdemSolid::stateFile
+(
+    const fileName& timePath
+) const
+{
+    return timePath/name()/"state";
+}
+
+
+void Foam::functionObjects::fdemSolid::writeSolidState() const
+{
+    const fileName file = stateFile(time_.timePath());
+    mkDir(file.path());
+    const fileName tmp = file + ".tmp";
+    {
+        std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
+        try
+        {
+            solid_->writeState(os);
+            fdem::stateWriter ar(os);
+            ar.section("fdemSolid");
+            ar(timeOrigin_);
+            ar(nSubSteps_);
+            ar(vtk_->frameTimes());
+            ar.section("end");
+        }
+        catch (const std::exception& e)
+        {
+            FatalErrorInFunction
+                << e.what() << nl << "    writing " << tmp << exit(FatalError);
+        }
+        os.close();
+        if (!os)
+        {
+            FatalErrorInFunction
+                << "the solid's state could not be written to " << tmp
+                << " (disk full?)" << exit(FatalError);
+        }
+    }
+    if (std::rename(tmp.c_str(), file.c_str()) != 0)
+    {
+        FatalErrorInFunction
+            << "could not rename " << tmp << " to " << file << exit(FatalError);
+    }
+}
+
+
+void Foam::functionObjects::fdemSolid::readSolidState(const fileName& file)
+{
+    std::ifstream is(file, std::ios::binary);
+    std::vector<double> frames;
+    try
+    {
+        solid_->readState(is, file);
+        fdem::stateReader ar(is, file);
+        ar.section("fdemSolid");
+        ar(timeOrigin_);
+        ar(nSubSteps_);
+        ar(frames);
+        ar.section("end");
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << e.what() << nl << "    restarting at time " << time_.timeName()
+            << " from " << file << exit(FatalError);
+    }
+    // The frames from the start time on are written again (the start's
+    // now, the same state)
+    const scalar tol = 1e-9*max(time_.deltaTValue(), SMALL);
+    while (!frames.empty() && frames.back() > time_.value() - tol)
+    {
+        frames.pop_back();
+    }
+    try
+    {
+        vtk_->restart(frames);
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << e.what() << nl << "    restarting the VTK series at time "
+            << time_.timeName() << exit(FatalError);
+    }
+    Info<< type() << ' ' << name() << ": restarted from " << file
+        << " (solid time " << solid_->time() + timeOrigin_ << " s, "
+        << solid_->nSteps() << " steps, " << solid_->cracks().size()
+        << " broken joints)" << nl << endl;
 }
 
 

@@ -31,6 +31,15 @@ Description
     relaxation or the interface quasi-Newton IQN-ILS
     (Foam::couplingAcceleration).
 
+    Restart: at each write time of the case the solid's whole state goes
+    to <time>/<name>/state (binary, fdem::stateWriter; a new file renamed
+    over the old). A start from a later time (startFrom latestTime)
+    reads the state of that time and refuses, with a FatalError, a time
+    without one, a state cut short, of another mesh or another version.
+    The solid advances one time step from its own time (not to the case's
+    time, which OpenFOAM restarts from the directory's name), so that a
+    restarted solid-only run gives the one-go run's answer to the bit.
+
     Output:
       - postProcessing/<name>/<startTime>/energy.dat: time, kinetic,
         elastic (elements + joints), damping dissipated, external work,
@@ -184,6 +193,10 @@ class fdemSolid
         clockTime clock_;
         scalar startTime_;
 
+        //- Time of the solid's t = 0 (the first run's start; kept by a
+        //  restart)
+        scalar timeOrigin_;
+
         //- Wall time spent in the solid, the mapping and the fluid forces
         //  [s], for the cost shares reported at the end
         scalar solidWall_;
@@ -244,6 +257,20 @@ class fdemSolid
         //- Append the current state to the .dat files
         void writeDatFiles();
 
+        //- The solid time to advance to at this time step
+        scalar solidTarget() const;
+
+        //- The solid's state of a write time: <time>/<name>/state
+        fileName stateFile(const fileName& timePath) const;
+
+        //- Write the state at this write time (atomic: a new file renamed
+        //  over the old, so a run killed while writing leaves the last
+        //  state whole)
+        void writeSolidState() const;
+
+        //- Read the state of the start time (a restart)
+        void readSolidState(const fileName& file);
+
         //- Find the fragments again if joints broke since the last time
         void updateFragments();
 
@@ -280,6 +307,17 @@ public:
 
 
     // Member Functions
+
+        //- The fdemSolid function objects of runTime's list, unwrapped
+        //  from their timeControl (one with write or execute controls)
+        static UPtrList<fdemSolid> loaded(const Time& runTime);
+
+        //- Build runTime's function objects now and stop with a
+        //  FatalError if controlDict declares an fdemSolid that could not
+        //  be built: OpenFOAM turns a FatalError in a function object's
+        //  constructor into a warning, and the run would go on without
+        //  its solid (the solvers call this before their time loop)
+        static void checkLoaded(Time& runTime);
 
         //- The FDEM solid
         const fdem::solid& solid() const { return *solid_; }

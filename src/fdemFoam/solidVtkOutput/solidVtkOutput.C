@@ -151,7 +151,27 @@ Foam::fileName Foam::solidVtkOutput::write
     series_->write(vtk, time, file);
     writeCracks(solid, time);
     ++nWritten_;
+    frameTimes_.push_back(time);
     return file;
+}
+
+
+void Foam::solidVtkOutput::restart(const std::vector<double>& times)
+{
+    // The files of the earlier run that are there (a case copied without
+    // its VTK folder lists none); the numbering goes on after them all
+    mkDir(dir_);
+    mkDir(dir_ + "Cracks");
+    for (size_t i = 0; i < times.size(); ++i)
+    {
+        const word n(Foam::name(label(i)) + ".vtu");
+        const fileName solidFile(dir_/(name_ + "_" + n));
+        const fileName crackFile(fileName(dir_ + "Cracks")/(name_ + "Cracks_" + n));
+        if (isFile(solidFile)) series_->add(times[i], solidFile);
+        if (isFile(crackFile)) crackSeries_->add(times[i], crackFile);
+    }
+    frameTimes_ = times;
+    nWritten_ = label(times.size());
 }
 
 

@@ -70,6 +70,9 @@ class solidVtkOutput
         //- Number of files written
         label nWritten_;
 
+        //- Time of each file written (the series so far, for a restart)
+        std::vector<double> frameTimes_;
+
 
 public:
 
@@ -86,6 +89,13 @@ public:
 
         //- Write the broken joints; returns the file written
         fileName writeCracks(const fdem::solid& solid, const scalar time);
+
+        //- Times of the files written so far
+        const std::vector<double>& frameTimes() const { return frameTimes_; }
+
+        //- Continue the series of a restarted run: its files 0 ..
+        //  times.size() - 1 are listed again and the next one follows
+        void restart(const std::vector<double>& times);
 };
 
 

@@ -8,7 +8,13 @@ Checks:
 - energy balance in energy.dat: |balance| <= 1 % of the external work;
 - the VTK series lists every write;
 - E = -1 is refused: non-zero exit, message naming the file, entry, value;
-- a solid deltaT of twice the stable step is refused likewise.
+- a solid deltaT of twice the stable step is refused likewise;
+- missingSolidStops: an fdemSolid that cannot be built (its properties
+  file missing) stops fdemSolidFoam, naming it (OpenFOAM alone warns and
+  runs the time loop without it, exit 0);
+- restartRefused: startFrom latestTime on a write time without the
+  solid's state (<time>/fdemSolid/state removed) is refused, naming the
+  time and the missing file.
 """
 import glob
 import math
@@ -64,4 +70,10 @@ log = open(os.path.join(bad, 'log.fdemSolidFoam')).read()
 ok = status != 0 and "entry 'deltaT'" in log and 'above the stable time step' in log
 c.true('unstableStepRefused', ok,
        f'deltaT = 2 x stable step: exit status {status}, refused naming the entry and the stable step: {ok}')
+
+c.refused('missingSolidStops', os.path.join(run, 'noSolid'), 'log.fdemSolidFoam',
+          ('could not be built', 'fdemPropertiesMissing'))
+c.refused('restartRefused', os.path.join(run, 'restart'), 'log.fdemSolidFoam',
+          ('start time 3e-05', "'startFrom'", 'fdemSolid/state', 'is missing',
+           'allowed: a start at time 0'), 'FOAM FATAL IO ERROR')
 c.exit()

@@ -17,6 +17,11 @@ Checks:
 - badRelaxationRefused, badMethodRefused: strongCouplingCoeffs with
   relaxation 1.5 or method newton stop with a FatalIOError naming the
   entry, the value and what is allowed.
+- missingSolidStops: an fdemSolid that cannot be built (its properties
+  file missing) stops ibPimpleFoam with a FatalError naming it;
+- restartRefused: a start from a write time (startFrom latestTime) whose
+  solid state (<time>/fdemSolid/state) is missing is refused with a
+  FatalIOError naming the time and the missing file.
 """
 import glob
 import os
@@ -50,12 +55,13 @@ c.true('strongConverges', worst <= 1e-3 and max(its) < 20,
 tailS = st[2 * len(st) // 3:]
 FyS = sum(r['Fy'] for r in tailS) / len(tailS)
 c.close('strongSameForce', FyS, Fy, 0.01, unit=' N/m')
-for name, needle in (('badRelaxation', ("'relaxation' = 1.5", 'allowed 0 < relaxation <= 1')),
-                     ('badMethod', ("'method' = newton", 'allowed aitken, IQNILS'))):
-    bad = os.path.join(run, name)
-    status = int(open(os.path.join(bad, 'exitStatus')).read())
-    log = open(os.path.join(bad, 'log.ibPimpleFoam')).read()
-    ok = status != 0 and 'FOAM FATAL IO ERROR' in log and all(n in log for n in needle)
-    c.true(f'{name}Refused', ok,
-           f'exit status {status}; FatalIOError names the entry, value, allowed: {ok}')
+c.refused('badRelaxationRefused', os.path.join(run, 'badRelaxation'), 'log.ibPimpleFoam',
+          ("'relaxation' = 1.5", 'allowed 0 < relaxation <= 1'), 'FOAM FATAL IO ERROR')
+c.refused('badMethodRefused', os.path.join(run, 'badMethod'), 'log.ibPimpleFoam',
+          ("'method' = newton", 'allowed aitken, IQNILS'), 'FOAM FATAL IO ERROR')
+c.refused('missingSolidStops', os.path.join(run, 'noSolid'), 'log.ibPimpleFoam',
+          ('could not be built', 'fdemPropertiesMissing'))
+c.refused('restartRefused', os.path.join(run, 'restart'), 'log.ibPimpleFoam',
+          ('start time', "'startFrom'", 'fdemSolid/state', 'is missing',
+           'allowed: a start at time 0'), 'FOAM FATAL IO ERROR')
 c.exit()

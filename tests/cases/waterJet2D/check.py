@@ -63,6 +63,7 @@ the damaged and broken joints by the cubic law; README.md):
 """
 import os
 import re
+import struct
 import sys
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', '..', 'lib'))
 from foamCase import checks
@@ -176,4 +177,43 @@ reached_end(c, {k + 'Water': v for k, v in w.items()}, endTime)
 worstE = max(energy_balance(run, rock + 'Water') for rock in w)
 c.true('waterQuiet', worstE <= 0.05,
        f"max |energy balance|/external work with water = {worstE:.3g} (tol 0.05)")
+
+# Restart, fluid and solid together (gildehausRestart: the dry run again
+# from its 105 us write time). OpenFOAM restarts its time from the
+# directory's name (1.05e-4, not the run's 1.0499999999999976e-4), which
+# moves the inlet's ramp at round-off: the same to round-off, not the bit
+
+
+def motion(case, time):
+    """Positions and velocities of the solid's state at a write time
+    (stateArchive: a section name, the four sizes, 'motion', then x, v)"""
+    d = open(os.path.join(case, time, 'fdemSolid', 'state'), 'rb').read()
+    o = 8 + len('fdemSolidState 1') + 16 + 8 + len('motion')
+    arrays = []
+    for _ in range(6):
+        n = struct.unpack_from('<Q', d, o)[0]
+        arrays.append(struct.unpack_from(f'<{n}d', d, o + 8))
+        o += 8 + 8*n
+    return arrays
+
+
+one = os.path.join(run, 'gildehaus')
+two = os.path.join(run, 'gildehausRestart')
+a, b, a0 = motion(one, '0.00012'), motion(two, '0.00012'), motion(one, '0.000105')
+du = max(max(abs(p - q) for p, q in zip(a[k], b[k])) for k in range(3))
+moved = max(max(abs(p - q) for p, q in zip(a[k], a0[k])) for k in range(3))
+dv = max(max(abs(p - q) for p, q in zip(a[k], b[k])) for k in range(3, 6))
+vmax = max(max(abs(p) for p in a[k]) for k in range(3, 6))
+cr1 = table(one, 'cracks.dat')[-1]
+cr2 = table(two, 'cracks.dat')[-1]
+cp1 = table(one, 'coupling.dat')[-1]
+cp2 = table(two, 'coupling.dat')[-1]
+dF = abs(cp1[3] - cp2[3])/abs(cp1[3])
+c.true('restartSame',
+       du <= 1e-6*moved and dv <= 1e-5*vmax and dF <= 1e-6
+       and cr1[4] + cr1[-1] == cr2[4] + cr2[-1],
+       f"at 120 us, restarted at 105 us vs in one go: positions {du:.3g} m (tol 1e-6 of "
+       f"the {moved:.3g} m moved since), velocities {dv:.3g} m/s (tol 1e-5 of "
+       f"{vmax:.3g}), fluid force Fy rel {dF:.3g} (tol 1e-6), cracks started "
+       f"{cr2[4] + cr2[-1]:.0f} vs {cr1[4] + cr1[-1]:.0f} (need equal)")
 c.exit()

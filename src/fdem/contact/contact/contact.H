@@ -189,6 +189,26 @@ public:
         void saveState(state& s) const;
         void restoreState(const state& s);
 
+        //- The state for restart: one list for writing and reading
+        //  (fdem::stateWriter, fdem::stateReader)
+        template<class Archive>
+        void transferState(Archive& ar)
+        {
+            search_.transferState(ar);
+            ar(active_);
+            ar(activeList_);
+            ar(freeFace_);
+            ar(excludedStart_);
+            ar(excluded_);
+            ar(pairs_);
+            ar(elementSlotStart_);
+            ar(elementSlot_);
+            ar(history_);
+            ar(nTouching_);
+            ar(pairsDetection_);
+            for (auto& b : buf_) b.resize(size_t(pairs_.size())*2*(dim_ + 1));
+        }
+
 
     // Access
 

@@ -103,6 +103,19 @@ public:
     long nDetections() const { return nDetections_; }
     double buffer() const { return buffer_; }
     double cellSize() const { return cellSize_; }
+
+    //- The state for restart: one list for writing and reading
+    //  (fdem::stateWriter, fdem::stateReader)
+    template<class Archive>
+    void transferState(Archive& ar)
+    {
+        ar(cellSize_);
+        ar(pairs_);
+        ar(xDetect_);
+        ar(elements_);
+        ar(invalid_);
+        ar(nDetections_);
+    }
 };
 
 } // End namespace fdem

@@ -398,6 +398,33 @@ public:
         void saveState(state& s) const;
         void restoreState(const state& s);
 
+        //- The state for restart: one list for writing and reading
+        //  (fdem::stateWriter, fdem::stateReader)
+        template<class Archive>
+        void transferState(Archive& ar)
+        {
+            ar(wet_);
+            ar(wetList_);
+            ar(pairOpening_);
+            ar(pushShare_);
+            ar(crackDamage_);
+            ar(inSystem_);
+            ar(W_);
+            ar(C_);
+            ar(S_);
+            ar(p_);
+            ar(pElement_);
+            ar(lnJ_);
+            ar(effectiveMobility_);
+            ar(kVal_);
+            ar(wettedFlux_);
+            ar(dtSinceSolve_);
+            ar(stepsSinceSolve_);
+            ar(stats_);
+            // The network may differ from the factorised one
+            patternChanged_ = true;
+        }
+
 
     // Access
 
