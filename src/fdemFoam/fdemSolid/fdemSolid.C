@@ -11,6 +11,7 @@
 #include "OSspecific.H"
 
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <fstream>
 
@@ -389,6 +390,8 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
             << " solid's state" << exit(FatalIOError);
     }
 
+    readThreads(dict);
+
     const word propsName = dict.getOrDefault<word>("properties", "fdemProperties");
     properties_.reset(new fdemProperties(time_, propsName));
 
@@ -601,7 +604,6 @@ void Foam::functionObjects::fdemSolid::mapSolid()
 
 bool Foam::functionObjects::fdemSolid::subIterate()
 {
-    const scalar target = solidTarget();
     const label nNodes = solid_->nNodes();
     const int dim = solid_->dim();
 
@@ -615,6 +617,8 @@ bool Foam::functionObjects::fdemSolid::subIterate()
     if (first)
     {
         nCracksAtStep_ = label(solid_->cracks().size());
+        // From the step's start, the same for every pass
+        stepTarget_ = solidTarget();
     }
     clockTime timer;
     coupling_->applyFluidForces(*solid_, nCracksAtStep_);
@@ -667,7 +671,7 @@ bool Foam::functionObjects::fdemSolid::subIterate()
     solid_->setExternalForces(F);
     ++iteration_;
     ++nIterationsTotal_;
-    lastSubSteps_ = advanceSolid(target);
+    lastSubSteps_ = advanceSolid(stepTarget_);
     mapSolid();
     return iteration_ >= maxIterations_;
 }
@@ -677,6 +681,23 @@ bool Foam::functionObjects::fdemSolid::execute()
 {
     const scalar target = solidTarget();
     int nSub = 0;
+
+    // The thread count follows the CPUs other jobs leave free
+    if (threadCount_)
+    {
+        const int n = threadCount_->update();
+        if (n > 0 && n != fdem::threadCount::threads())
+        {
+            fdem::threadCount::setThreads(n);
+            if (log_)
+            {
+                Info<< type() << ' ' << name() << ": now " << n
+                    << (n == 1 ? " thread (" : " threads (") << n << " of "
+                    << threadCount_->allowed() << " CPUs free of other jobs)"
+                    << endl;
+            }
+        }
+    }
 
     // Strongly coupled: the sub-iterations advanced and mapped the solid
     const bool advanced = strong_ && coupling_ && iterationStep_ == time_.timeIndex();
@@ -753,6 +774,45 @@ bool Foam::functionObjects::fdemSolid::execute()
         writeSolidState();
     }
     return true;
+}
+
+
+void Foam::functionObjects::fdemSolid::readThreads(const dictionary& dict)
+{
+    const entry* e = dict.findEntry("threads", keyType::LITERAL);
+    bool isAuto = !e;
+    if (e && e->isStream())
+    {
+        const ITstream& is = e->stream();
+        isAuto = is.size() == 1 && is[0].isWord() && is[0].wordToken() == "auto";
+    }
+    if (!isAuto)
+    {
+        const label n = dict.get<label>("threads");
+        if (n < 1)
+        {
+            FatalIOErrorInFunction(dict)
+                << "entry 'threads' = " << n << " in " << dict.name()
+                << ": allowed auto or a number >= 1" << exit(FatalIOError);
+        }
+        fdem::threadCount::setThreads(n);
+        Info<< type() << ' ' << name() << ": " << n
+            << (n == 1 ? " thread" : " threads") << endl;
+        return;
+    }
+    if (std::getenv("OMP_NUM_THREADS"))
+    {
+        Info<< type() << ' ' << name() << ": "
+            << fdem::threadCount::threads() << " threads (OMP_NUM_THREADS)"
+            << endl;
+        return;
+    }
+    threadCount_.reset(new fdem::threadCount(5));
+    const int n = threadCount_->measure(0.2);
+    fdem::threadCount::setThreads(n);
+    Info<< type() << ' ' << name() << ": " << n
+        << (n == 1 ? " thread (" : " threads (") << n << " of "
+        << threadCount_->allowed() << " CPUs free of other jobs)" << endl;
 }
 
 

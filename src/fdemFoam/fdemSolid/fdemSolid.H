@@ -99,6 +99,7 @@ Usage
         writeInterval| interval of writeControl             | no       | 1
         log          | progress to standard output          | no       | yes
         writeToFile  | write the .dat files                 | no       | yes
+        threads      | OpenMP threads of the solid: auto (the CPUs free of other jobs, measured at the start and every 5 s; OMP_NUM_THREADS, when set, instead) or a number >= 1 | no | auto
         maxSpeed     | divergence guard, checked each time step: largest node speed [m/s] before the run stops (results written); a large value turns it off | no | largest P-wave speed of the materials
         backPressure | added to the fluid pressure on the solid [Pa] (coupled) | no | 0
         fluidForces  | fluid traction on the solid (coupled) | no      | yes
@@ -134,6 +135,7 @@ SourceFiles
 #include "fluidCoupling.H"
 #include "couplingAcceleration.H"
 #include "solid.H"
+#include "threadCount.H"
 
 #include <memory>
 
@@ -206,6 +208,10 @@ class fdemSolid
         //- Divergence guard: a node faster than this [m/s] stops the run
         scalar maxSpeed_;
 
+        //- The solid's thread count from the free CPUs (threads auto);
+        //  null with a fixed count or OMP_NUM_THREADS
+        std::unique_ptr<fdem::threadCount> threadCount_;
+
         // Strong coupling (sub-iterations, Aitken-relaxed fluid force)
 
             //- Strongly coupled; most iterations a step, relative force
@@ -228,6 +234,9 @@ class fdemSolid
             //- Cracks at the step's start: the ones whose faces are
             //  loaded in all its passes
             label nCracksAtStep_ = 0;
+
+            //- The solid time the step's passes advance to
+            scalar stepTarget_ = 0;
 
             //- Solid passes in all, steps ended unconverged, most
             //  iterations in a step
@@ -256,6 +265,9 @@ class fdemSolid
 
         //- Append the current state to the .dat files
         void writeDatFiles();
+
+        //- Read 'threads' and set the solid's thread count
+        void readThreads(const dictionary& dict);
 
         //- The solid time to advance to at this time step
         scalar solidTarget() const;

@@ -12,6 +12,8 @@ Checks:
 - missingSolidStops: an fdemSolid that cannot be built (its properties
   file missing) stops fdemSolidFoam, naming it (OpenFOAM alone warns and
   runs the time loop without it, exit 0);
+- badThreadsRefused: threads 0 is refused, naming the entry, the value
+  and what is allowed;
 - restartRefused: startFrom latestTime on a write time without the
   solid's state (<time>/fdemSolid/state removed) is refused, naming the
   time and the missing file.
@@ -73,6 +75,8 @@ c.true('unstableStepRefused', ok,
 
 c.refused('missingSolidStops', os.path.join(run, 'noSolid'), 'log.fdemSolidFoam',
           ('could not be built', 'fdemPropertiesMissing'))
+c.refused('badThreadsRefused', os.path.join(run, 'badThreads'), 'log.fdemSolidFoam',
+          ("'threads' = 0", 'allowed auto or a number >= 1'), 'FOAM FATAL IO ERROR')
 c.refused('restartRefused', os.path.join(run, 'restart'), 'log.fdemSolidFoam',
           ('start time 3e-05', "'startFrom'", 'fdemSolid/state', 'is missing',
            'allowed: a start at time 0'), 'FOAM FATAL IO ERROR')
