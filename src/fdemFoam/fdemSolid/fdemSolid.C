@@ -673,7 +673,17 @@ bool Foam::functionObjects::fdemSolid::subIterate()
     ++nIterationsTotal_;
     lastSubSteps_ = advanceSolid(stepTarget_);
     mapSolid();
-    return iteration_ >= maxIterations_;
+    if (iteration_ >= maxIterations_)
+    {
+        // The last pass allowed: the step ends with its force unchecked,
+        // the last residual above the tolerance
+        if (maxIterations_ > 1)
+        {
+            ++nUnconverged_;
+        }
+        return true;
+    }
+    return false;
 }
 
 
