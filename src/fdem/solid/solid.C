@@ -16,32 +16,12 @@
 #include "poreFlow.H"
 #include "stateArchive.H"
 
+#include <sstream>
+
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
-
-// * * * * * * * * * * * * * * * * Saved state * * * * * * * * * * * * * * //
-
-struct fdem::solid::savedState
-{
-    std::array<std::vector<double>, 3> x, v;
-    double time = 0;
-    long nSteps = 0;
-    energies energy;
-    std::vector<fdem::jointPairState> pairState;
-    std::vector<signed char> jointBreaking, jointMode;
-    std::vector<double> jointBreakTime;
-    std::vector<crack> cracks;
-    std::array<int, 3> nMode{{0, 0, 0}};
-    std::vector<char> jointBroken;
-    bool jointStateChanged = false;
-    std::vector<double> elementAlphaP;
-    std::vector<std::array<double, 3>> bcForce;
-    std::unique_ptr<contact::state> contactState;
-    poreFlow::state flowState;
-};
-
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
 
@@ -291,62 +271,6 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
 fdem::solid::~solid() = default;
 
 
-void fdem::solid::saveState()
-{
-    if (!saved_) saved_.reset(new savedState);
-    savedState& s = *saved_;
-    s.x = x_;
-    s.v = v_;
-    s.time = time_;
-    s.nSteps = nSteps_;
-    s.energy = energy_;
-    s.pairState = jointPairState_;
-    s.jointBreaking = jointBreaking_;
-    s.jointMode = jointMode_;
-    s.jointBreakTime = jointBreakTime_;
-    s.cracks = cracks_;
-    s.nMode = nMode_;
-    s.jointBroken = jointBroken_;
-    s.jointStateChanged = jointStateChanged_;
-    s.elementAlphaP = elementAlphaP_;
-    s.bcForce.clear();
-    for (const auto& c : bcs_->bc_) s.bcForce.push_back(c.force);
-    if (contact_)
-    {
-        if (!s.contactState) s.contactState.reset(new contact::state(contact_->search()));
-        contact_->saveState(*s.contactState);
-    }
-    if (flow_) flow_->saveState(s.flowState);
-}
-
-
-void fdem::solid::restoreState()
-{
-    if (!saved_)
-    {
-        throw error("solid::restoreState: no state saved (saveState first)");
-    }
-    const savedState& s = *saved_;
-    x_ = s.x;
-    v_ = s.v;
-    time_ = s.time;
-    nSteps_ = s.nSteps;
-    energy_ = s.energy;
-    jointPairState_ = s.pairState;
-    jointBreaking_ = s.jointBreaking;
-    jointMode_ = s.jointMode;
-    jointBreakTime_ = s.jointBreakTime;
-    cracks_ = s.cracks;
-    nMode_ = s.nMode;
-    jointBroken_ = s.jointBroken;
-    jointStateChanged_ = s.jointStateChanged;
-    elementAlphaP_ = s.elementAlphaP;
-    for (size_t i = 0; i < s.bcForce.size(); ++i) bcs_->bc_[i].force = s.bcForce[i];
-    if (contact_) contact_->restoreState(*s.contactState);
-    if (flow_) flow_->restoreState(s.flowState);
-}
-
-
 // * * * * * * * * * * * * * * * * Restart  * * * * * * * * * * * * * * * * //
 
 namespace
@@ -363,7 +287,8 @@ void fdem::solid::transferState(Archive& ar)
     ar(x_);
     ar(v_);
     ar(f_);
-    ar(fExt_);
+    // The fluid's force is set again before every advance; the detached
+    // fragments' added mass only when they change
     ar(addedMass_);
     ar(jointForce_);
     ar(fWater_);
@@ -436,6 +361,28 @@ void fdem::solid::transferState(Archive& ar)
         flow_->transferState(ar);
     }
     ar.section("end");
+}
+
+
+void fdem::solid::saveState()
+{
+    // The restart's list, in memory
+    std::ostringstream os;
+    stateWriter ar(os);
+    transferState(ar);
+    saved_ = os.str();
+}
+
+
+void fdem::solid::restoreState()
+{
+    if (saved_.empty())
+    {
+        throw error("solid::restoreState: no state saved (saveState first)");
+    }
+    std::istringstream is(saved_);
+    stateReader ar(is, "solid::restoreState");
+    transferState(ar);
 }
 
 

@@ -223,11 +223,10 @@ public:
         //  reach exactly time() + deltaT; returns the number of sub-steps
         int advance(double deltaT, double maxStep = -1);
 
-        //- Save the state (positions, velocities, time, energies, joint
-        //  history and cracks, contact, flow), and go back to it: the
-        //  strongly coupled sub-iterations advance a step again from its
-        //  start with a new fluid load. External forces and added mass
-        //  are inputs, not state
+        //- Save the state (the restart's, writeState, in memory), and go
+        //  back to it: the strongly coupled sub-iterations advance a step
+        //  again from its start with a new fluid load. The external
+        //  (fluid) forces are inputs, not state
         void saveState();
         void restoreState();
 
@@ -564,9 +563,8 @@ private:
         std::unique_ptr<poreFlow> flow_;
         std::array<std::vector<double>, 3> fWater_;
 
-        //- The state saved by saveState()
-        struct savedState;
-        std::unique_ptr<savedState> saved_;
+        //- The state saved by saveState() (writeState's bytes)
+        std::string saved_;
 
         //- Damage of every joint (1 broken), for the flow's network
         std::vector<double> jointDamages() const;

@@ -59,41 +59,6 @@ fdem::contact::contact
 fdem::contact::~contact() = default;
 
 
-void fdem::contact::saveState(state& s) const
-{
-    s.search = search_;
-    s.active = active_;
-    s.activeList = activeList_;
-    s.freeFace = freeFace_;
-    s.excludedStart = excludedStart_;
-    s.excluded = excluded_;
-    s.pairs = pairs_;
-    s.elementSlotStart = elementSlotStart_;
-    s.elementSlot = elementSlot_;
-    s.history = history_;
-    s.nTouching = nTouching_;
-    s.pairsDetection = pairsDetection_;
-}
-
-
-void fdem::contact::restoreState(const state& s)
-{
-    search_ = s.search;
-    active_ = s.active;
-    activeList_ = s.activeList;
-    freeFace_ = s.freeFace;
-    excludedStart_ = s.excludedStart;
-    excluded_ = s.excluded;
-    pairs_ = s.pairs;
-    elementSlotStart_ = s.elementSlotStart;
-    elementSlot_ = s.elementSlot;
-    history_ = s.history;
-    nTouching_ = s.nTouching;
-    pairsDetection_ = s.pairsDetection;
-    for (auto& b : buf_) b.resize(size_t(pairs_.size())*2*(dim_ + 1));
-}
-
-
 // * * * * * * * * * * * * * * * * Topology  * * * * * * * * * * * * * * * //
 
 void fdem::contact::updateTopology(const std::vector<char>& jointBroken)

@@ -166,28 +166,8 @@ public:
         );
 
 
-    // State (the strongly coupled sub-iterations go back to a step's
-    // start)
-
-        //- Everything that changes as the solid moves and cracks
-        struct state
-        {
-            explicit state(const contactSearch& s) : search(s) {}
-            contactSearch search;
-            std::vector<char> active;
-            std::vector<int> activeList;
-            std::vector<char> freeFace;
-            std::vector<int> excludedStart, excluded;
-            std::vector<std::array<int, 2>> pairs;
-            std::vector<int> elementSlotStart, elementSlot;
-            std::vector<double> history;
-            int nTouching = 0;
-            long pairsDetection = -1;
-        };
-
-        //- Save into s / go back to s
-        void saveState(state& s) const;
-        void restoreState(const state& s);
+    // State (restart, and the strongly coupled sub-iterations that go
+    // back to a step's start: fdem::solid::saveState)
 
         //- The state for restart: one list for writing and reading
         //  (fdem::stateWriter, fdem::stateReader)

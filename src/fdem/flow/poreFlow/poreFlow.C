@@ -306,54 +306,6 @@ fdem::poreFlow::~poreFlow() = default;
 
 // * * * * * * * * * * * * * * * * * State * * * * * * * * * * * * * * * * //
 
-void fdem::poreFlow::saveState(state& s) const
-{
-    s.wet = wet_;
-    s.wetList = wetList_;
-    s.pairOpening = pairOpening_;
-    s.pushShare = pushShare_;
-    s.crackDamage = crackDamage_;
-    s.inSystem = inSystem_;
-    s.W = W_;
-    s.C = C_;
-    s.S = S_;
-    s.p = p_;
-    s.pElement = pElement_;
-    s.lnJ = lnJ_;
-    s.effectiveMobility = effectiveMobility_;
-    s.kVal = kVal_;
-    s.wettedFlux = wettedFlux_;
-    s.dtSinceSolve = dtSinceSolve_;
-    s.stepsSinceSolve = stepsSinceSolve_;
-    s.stats = stats_;
-}
-
-
-void fdem::poreFlow::restoreState(const state& s)
-{
-    wet_ = s.wet;
-    wetList_ = s.wetList;
-    pairOpening_ = s.pairOpening;
-    pushShare_ = s.pushShare;
-    crackDamage_ = s.crackDamage;
-    inSystem_ = s.inSystem;
-    W_ = s.W;
-    C_ = s.C;
-    S_ = s.S;
-    p_ = s.p;
-    pElement_ = s.pElement;
-    lnJ_ = s.lnJ;
-    effectiveMobility_ = s.effectiveMobility;
-    kVal_ = s.kVal;
-    wettedFlux_ = s.wettedFlux;
-    dtSinceSolve_ = s.dtSinceSolve;
-    stepsSinceSolve_ = s.stepsSinceSolve;
-    stats_ = s.stats;
-    // The network may differ from the factorised one
-    patternChanged_ = true;
-}
-
-
 // * * * * * * * * * * * * * * Matrix conductance  * * * * * * * * * * * * //
 
 void fdem::poreFlow::assembleMatrix()

@@ -377,26 +377,8 @@ public:
         );
 
 
-    // State (the strongly coupled sub-iterations go back to a step's
-    // start)
-
-        //- Everything that changes as the solid moves, cracks and drains
-        struct state
-        {
-            std::vector<char> wet;
-            std::vector<int> wetList;
-            std::vector<double> pairOpening, pushShare, crackDamage;
-            std::vector<char> inSystem;
-            std::vector<double> W, C, S, p, pElement, lnJ;
-            std::vector<double> effectiveMobility, kVal, wettedFlux;
-            double dtSinceSolve = 0;
-            int stepsSinceSolve = 0;
-            flowStatistics stats;
-        };
-
-        //- Save into s / go back to s
-        void saveState(state& s) const;
-        void restoreState(const state& s);
+    // State (restart, and the strongly coupled sub-iterations that go
+    // back to a step's start: fdem::solid::saveState)
 
         //- The state for restart: one list for writing and reading
         //  (fdem::stateWriter, fdem::stateReader)
