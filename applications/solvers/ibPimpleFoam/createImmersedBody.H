@@ -37,6 +37,40 @@ volVectorField Usolid
     zeroGradientFvPatchVectorField::typeName
 );
 
+// The water the solid's pores and cracks take from the fluid over this
+// step, per cell volume, linear in the cell's pressure p (fdemSolid's
+// poreWater with fluidMassExchange sets both at the end of each step):
+//     solidInflowCoeff*p + solidInflow,
+// a sink in the continuity equation, implicit in p (Foam::fluidCoupling)
+volScalarField solidInflow
+(
+    IOobject
+    (
+        "solidInflow",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    mesh,
+    dimensionedScalar(dimless, Zero),
+    zeroGradientFvPatchScalarField::typeName
+);
+volScalarField solidInflowCoeff
+(
+    IOobject
+    (
+        "solidInflowCoeff",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    mesh,
+    dimensionedScalar(sqr(dimTime)/sqr(dimLength), Zero),
+    zeroGradientFvPatchScalarField::typeName
+);
+
 // Write them only once there is a solid
 if (!alphaSolid.headerOk())
 {
@@ -55,6 +89,13 @@ IOdictionary immersedBodyProperties
         IOobject::READ_IF_PRESENT,
         IOobject::NO_WRITE
     )
+);
+
+// Every entry is one that is read (rhoRef refused below with its reason)
+fdemProperties::checkEntries
+(
+    immersedBodyProperties,
+    {"penaltyFactor", "log", "rhoRef"}
 );
 
 // sigma_hat deltaT: 1 is the report's sigma_hat = rho_f/deltaT
@@ -93,5 +134,7 @@ const bool immersedBodyLog
 
 const immersedBodyForce ibForce(alphaSolid, Usolid, rhoRef, penaltyFactor);
 
-// Whether there is any solid this time step (updateImmersedBody.H)
+// Whether there is any solid this time step, and whether it takes water
+// from the fluid (updateImmersedBody.H)
 bool immersedBodyActive = false;
+bool immersedBodyInflow = false;

@@ -128,6 +128,7 @@ See also
 #include "fvOptions.H"
 #include "zeroGradientFvPatchFields.H"
 #include "immersedBodyForce.H"
+#include "fdemProperties.H"
 #include "fdemSolid.H"
 #include "timeControlFunctionObject.H"
 

@@ -7,6 +7,7 @@ if (immersedBodyActive && immersedBodyLog)
 {
     const vector F(ibForce.force(U));
     const vector Fp(ibForce.pressureForce(p));
+    const vector Fw(ibForce.wallContactForce(p));
 
     const volScalarField divUhat
     (
@@ -18,6 +19,8 @@ if (immersedBodyActive && immersedBodyLog)
     Info<< "immersedBody: solid volume = " << Vs
         << ", force = " << F
         << ", pressure part = " << Fp << nl
+        << "immersedBody: on the wetted surface = " << F + Fw
+        << " (wall contact " << Fw << ")" << nl
         << "immersedBody: div(u_hat) max = "
         << gMax(mag(divUhat.primitiveField()))
         << ", volume average = "
@@ -29,4 +32,27 @@ if (immersedBodyActive && immersedBodyLog)
               *mag(Usolid.primitiveField() - U.primitiveField())
            )
         << endl;
+}
+// The water the solid took this step and the fluid's net inflow through
+// its boundary: equal when the fluid gives the rock what it takes (the
+// continuity equation to the pressure solver's tolerance)
+if (immersedBodyInflow && immersedBodyLog)
+{
+    const scalar intoSolid = gSum
+    (
+        (
+            solidInflowCoeff.primitiveField()*p.primitiveField()
+          + solidInflow.primitiveField()
+        )*mesh.V()
+    );
+    scalar boundaryInflow = 0;
+    forAll(phi.boundaryField(), patchi)
+    {
+        boundaryInflow -= sum(phi.boundaryField()[patchi]);
+    }
+    reduce(boundaryInflow, sumOp<scalar>());
+    Info<< "immersedBody: water into the solid = " << intoSolid
+        << " m^3 this step (" << intoSolid/runTime.deltaTValue()
+        << " m^3/s), net inflow through the boundary = " << boundaryInflow
+        << " m^3/s" << endl;
 }

@@ -14,3 +14,18 @@ if (immersedBodyActive)
 
     UEqn += fvm::Sp(sigmaAlpha, U) - sigmaAlpha*Usolid;
 }
+// The water the rock takes leaves with its momentum: div(phi, U) counts
+// the U div(phi) = -U sink of it, and this undoes it (water that comes out
+// of the rock enters at rest: nothing to add)
+if (immersedBodyInflow)
+{
+    UEqn += fvm::Sp
+    (
+        max
+        (
+            solidInflowCoeff()*p() + solidInflow(),
+            dimensionedScalar(dimless, Zero)
+        )/runTime.deltaT(),
+        U
+    );
+}

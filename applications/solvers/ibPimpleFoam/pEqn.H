@@ -42,6 +42,8 @@ while (pimple.correctNonOrthogonal())
         fvm::laplacian(rAtU(), p) == fvc::div(phiHbyA)
     );
 
+    #include "immersedBodyPEqn.H"
+
     pEqn.setReference(pRefCell, pRefValue);
 
     pEqn.solve(mesh.solver(p.select(pimple.finalInnerIter())));
@@ -52,7 +54,7 @@ while (pimple.correctNonOrthogonal())
     }
 }
 
-#include "continuityErrs.H"
+#include "immersedBodyContinuityErrs.H"
 
 // Explicitly relax pressure for momentum corrector
 p.relax();

@@ -8,3 +8,12 @@ if (immersedBodyActive)
     alphaSolid.writeOpt() = IOobject::AUTO_WRITE;
     Usolid.writeOpt() = IOobject::AUTO_WRITE;
 }
+
+// Does the solid take water this step? (solidInflow, set by its function
+// object at the end of the last step.) Without it continuity is
+// pimpleFoam's.
+immersedBodyInflow =
+(
+    gMax(solidInflowCoeff.primitiveField()) > 0
+ || gMax(mag(solidInflow.primitiveField())) > 0
+);

@@ -819,6 +819,10 @@ void fdem::solid::stepDim(const double dt)
 
 int fdem::solid::nElements() const { return disc_->nElements_; }
 int fdem::solid::nNodes() const { return disc_->nNodes_; }
+int fdem::solid::nodePoint(const int node) const
+{
+    return disc_->nodePoint_[node];
+}
 int fdem::solid::nJoints() const { return disc_->nJoints_; }
 int fdem::solid::nBoundaryFacets() const
 {

@@ -260,6 +260,10 @@ public:
         int nJoints() const;
         int nBoundaryFacets() const;
 
+        //- The mesh point of an owned node (the nodes of the elements at
+        //  a point share it)
+        int nodePoint(int node) const;
+
 
     // Node fields (SoA over owned nodes; z components 0 in 2D)
 
@@ -443,6 +447,7 @@ public:
         //- The pore-water flow (matrix of biotDrained materials, cracks);
         //  nullptr when neither is on
         const poreFlow* flowPtr() const { return flow_.get(); }
+        poreFlow* flowPtr() { return flow_.get(); }
 
         //- Wetted faces for the flow's boundary condition (the fluid
         //  coupling, every fluid step): forget them, and add one, by its

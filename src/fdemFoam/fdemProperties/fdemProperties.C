@@ -3,6 +3,10 @@
 \*---------------------------------------------------------------------------*/
 
 #include "fdemProperties.H"
+
+#include <algorithm>
+#include <cctype>
+#include <vector>
 #include "gmshReader.H"
 #include "ioError.H"
 
@@ -46,6 +50,67 @@ Foam::scalar Foam::fdemProperties::getAboveOrDefault
 )
 {
     return dict.found(key) ? getAbove(dict, key, lower, strict) : deflt;
+}
+
+
+namespace
+{
+    //- Edits (insert, delete, substitute) from a to b, case-blind
+    Foam::label editDistance(const Foam::word& a, const Foam::word& b)
+    {
+        std::vector<Foam::label> d(b.size() + 1);
+        for (size_t j = 0; j <= b.size(); ++j) d[j] = Foam::label(j);
+        for (size_t i = 1; i <= a.size(); ++i)
+        {
+            Foam::label diag = d[0];
+            d[0] = Foam::label(i);
+            for (size_t j = 1; j <= b.size(); ++j)
+            {
+                const Foam::label up = d[j];
+                const bool same =
+                    std::tolower(a[i - 1]) == std::tolower(b[j - 1]);
+                d[j] = std::min({d[j] + 1, d[j - 1] + 1, diag + (same ? 0 : 1)});
+                diag = up;
+            }
+        }
+        return d[b.size()];
+    }
+}
+
+
+void Foam::fdemProperties::checkEntries
+(
+    const dictionary& dict,
+    const wordList& allowed
+)
+{
+    for (const entry& e : dict)
+    {
+        const word& key = e.keyword();
+        if (allowed.found(key))
+        {
+            continue;
+        }
+        word nearest;
+        label best = labelMax;
+        for (const word& w : allowed)
+        {
+            const label d = editDistance(key, w);
+            if (d < best)
+            {
+                best = d;
+                nearest = w;
+            }
+        }
+        FatalIOErrorInFunction(dict)
+            << "unknown entry '" << key << "' in " << dict.name();
+        if (best <= max(label(2), label(key.size()/3)))
+        {
+            FatalIOError << " (did you mean '" << nearest << "'?)";
+        }
+        FatalIOError
+            << "; allowed: " << flatOutput(allowed) << exit(FatalIOError);
+    }
 }
 
 

@@ -270,6 +270,15 @@ public:
             const scalar lower,
             const bool strict = true
         );
+
+        //- Refuse an entry of dict not in allowed (a misspelt optional
+        //  entry would silently be its default): a FatalIOError naming it,
+        //  the nearest allowed one and the list
+        static void checkEntries
+        (
+            const dictionary& dict,
+            const wordList& allowed
+        );
 };
 
 

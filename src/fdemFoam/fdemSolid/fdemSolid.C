@@ -114,6 +114,7 @@ void Foam::functionObjects::fdemSolid::writeFileHeaders()
             " start; added: the water of saturated microcracks that became"
             " cracks (less that of cracks opened into open water)"
         );
+
         writeCommented(w, "Time");
         for
         (
@@ -365,6 +366,36 @@ void Foam::functionObjects::fdemSolid::checkLoaded(Time& runTime)
 
 bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
 {
+    // Every entry is one that is read: a misspelt optional one would be
+    // its default without a word
+    fdemProperties::checkEntries
+    (
+        dict,
+        {
+            // functionObject, timeControl, writeFile
+            "type", "libs", "region", "enabled", "log", "timeStart",
+            "timeEnd", "executeControl", "executeInterval", "writeControl",
+            "writeInterval", "outputControl", "outputInterval",
+            "deltaTCoeff", "nStepsToStartTimeChange", "writePrecision",
+            "writeToFile", "useUserTime", "updateHeader",
+            // fdemSolid
+            "properties", "threads", "maxSpeed", "couplingScheme",
+            "strongCouplingCoeffs",
+            // its fluid coupling (Foam::fluidCoupling); rhoFluid refused
+            // there with its own reason
+            "backPressure", "minPressure", "addedMassCoeff", "fluidForces",
+            "p", "U", "mapping", "mapInterval", "fluidMassExchange",
+            "rhoFluid"
+        }
+    );
+    if (dict.found("strongCouplingCoeffs"))
+    {
+        fdemProperties::checkEntries
+        (
+            dict.subDict("strongCouplingCoeffs"),
+            {"method", "maxIterations", "tolerance", "relaxation"}
+        );
+    }
     timeFunctionObject::read(dict);
     writeFile::read(dict);
     log_ = dict.getOrDefault<Switch>("log", true);
@@ -479,12 +510,23 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
             couplingFile_ = createFile("coupling");
             OFstream& c = couplingFile_();
             writeHeader(c, "Fluid-solid coupling (force: fluid on solid)");
+            writeHeader
+            (
+                c,
+                "waterToRock: water that entered the rock through the wetted"
+                " faces, waterTaken: water the fluid gave (fluidMassExchange),"
+                " since this run's start [m^3; m^2 per metre in 2D];"
+                " F*Uncavitated: the force without the cavitation floor (the"
+                " incompressible fluid's, for Newton's third law)"
+            );
             writeCommented(c, "Time");
             for
             (
                 const char* col :
                 {"nWetted", "Fx", "Fy", "Fz", "solidVolume", "mappedVolume",
-                 "mappingError", "nIterations", "residual"}
+                 "mappingError", "nIterations", "residual", "waterToRock",
+                 "waterTaken", "FxUncavitated", "FyUncavitated",
+                 "FzUncavitated"}
             )
             {
                 writeTabbed(c, col);
@@ -584,12 +626,21 @@ int Foam::functionObjects::fdemSolid::advanceSolid(const scalar target)
     }
     catch (const std::exception& e)
     {
+        // Keep what was computed: the tables and the solid as it is now
+        writeDatFiles();
+        write();
         FatalErrorInFunction
             << e.what() << nl << "    at time " << time_.timeName()
-            << exit(FatalError);
+            << " s (step " << time_.timeIndex() << "); the results up to"
+            << " here are written (postProcessing/" << name() << ", VTK/"
+            << name() << ".pvd)" << exit(FatalError);
     }
     solidWall_ += timer.timeIncrement();
     nSubSteps_ += nSub;
+    if (coupling_)
+    {
+        coupling_->solidAdvanced();
+    }
     return nSub;
 }
 
@@ -734,6 +785,9 @@ bool Foam::functionObjects::fdemSolid::execute()
         {
             mapSolid();
         }
+        clockTime timer;
+        coupling_->mapInflow(*solid_);
+        forcesWall_ += timer.timeIncrement();
         if (couplingFile_.valid())
         {
             const auto& m = coupling_->lastMap();
@@ -744,7 +798,10 @@ bool Foam::functionObjects::fdemSolid::execute()
                 << tab << F.z() << tab << m.solidVolume << tab
                 << m.mappedVolume << tab << m.relativeError() << tab
                 << (advanced ? iteration_ : 1) << tab
-                << (advanced ? lastResidual_ : 0) << endl;
+                << (advanced ? lastResidual_ : 0) << tab
+                << coupling_->waterToRock() << tab << coupling_->waterTaken();
+            const vector& Fu = coupling_->fluidForceUncavitated();
+            c   << tab << Fu.x() << tab << Fu.y() << tab << Fu.z() << endl;
         }
     }
 

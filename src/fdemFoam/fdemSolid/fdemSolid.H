@@ -106,6 +106,7 @@ Usage
         minPressure  | cavitation: lowest pressure on the solid [Pa, gauge] (coupled) | no | -1e5
         addedMassCoeff | added mass of detached fragments, C_a (coupled) | no | 1
         mapInterval  | map the solid every N-th step (coupled) | no      | 1
+        fluidMassExchange | the water that enters the rock's pores and cracks leaves the fluid (coupled, with poreWater; Foam::fluidCoupling) | no | yes
         mapping      | solid -> fluid mapping (coupled), see solidToFluidMapping | no | { model exactOverlap; }
         couplingScheme | explicit (staggered, once a step) or strong (the solid advanced again within the step until the fluid force on it converges; ibPimpleFoam) | no | explicit
         strongCouplingCoeffs | method (IQNILS or aitken, Foam::couplingAcceleration), maxIterations (>= 1), tolerance (relative force residual, > 0), relaxation (the first update's factor, in (0, 1]) | no | IQNILS, 20, 1e-3, 0.5
@@ -200,7 +201,8 @@ class fdemSolid
         scalar timeOrigin_;
 
         //- Wall time spent in the solid, the mapping and the fluid forces
-        //  [s], for the cost shares reported at the end
+        //  (with the water exchange) [s], for the cost shares reported at
+        //  the end
         scalar solidWall_;
         scalar mappingWall_;
         scalar forcesWall_;

@@ -6,6 +6,7 @@
 #include "fvcGrad.H"
 #include "fdemProperties.H"
 #include "immersedBodyForce.H"
+#include "poreFlow.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -28,7 +29,11 @@ Foam::fluidCoupling::fluidCoupling(const fvMesh& mesh, const dictionary& dict)
     callsSinceMap_(0),
     nCracksAtMap_(0),
     nWetted_(0),
-    fluidForce_(Zero)
+    fluidForce_(Zero),
+    fluidForceUncavitated_(Zero),
+    massExchange_(dict.getOrDefault<Switch>("fluidMassExchange", true)),
+    waterToRock_(0),
+    waterTaken_(0)
 {
     if (dict.found("rhoFluid"))
     {
@@ -56,7 +61,13 @@ Foam::fluidCoupling::fluidCoupling(const fvMesh& mesh, const dictionary& dict)
             << exit(FatalIOError);
     }
 
-    for (const word& name : {word("alphaSolid"), word("Usolid")})
+    wordList fields({word("alphaSolid"), word("Usolid")});
+    if (massExchange_)
+    {
+        fields.append(word("solidInflow"));
+        fields.append(word("solidInflowCoeff"));
+    }
+    for (const word& name : fields)
     {
         if (!mesh_.foundObject<regIOobject>(name))
         {
@@ -173,8 +184,16 @@ void Foam::fluidCoupling::addFaceForce
         max(rhoFluid_*p[sampleCell] + backPressure_, minPressure_);
 
     // The water pressure of the face: the boundary condition of the flow
-    // in the rock's pores and cracks
+    // in the rock's pores and cracks, whose water comes from this cell
     solid.addWetted(nodes, dim, pAbs);
+    if (massExchange_ && solid.flowPtr())
+    {
+        wettedCell_.push_back(sampleCell);
+        for (int k = 0; k < dim; ++k)
+        {
+            wettedPoints_.push_back(solid.nodePoint(nodes[k]));
+        }
+    }
     if (!load)
     {
         return;
@@ -193,6 +212,13 @@ void Foam::fluidCoupling::addFaceForce
     const vector F = t*A;
     fluidForce_ += F;
     ++nWetted_;
+    vector tFree = -(rhoFluid_*p[sampleCell] + backPressure_)*n
+      + rhoFluid_*nu*((G + G.T()) & n);
+    if (dim == 2)
+    {
+        tFree.z() = 0;
+    }
+    fluidForceUncavitated_ += tFree*A;
 
     for (int k = 0; k < dim; ++k)
     {
@@ -238,8 +264,11 @@ void Foam::fluidCoupling::applyFluidForces
 {
     solid.clearExternalForces();
     solid.clearWetted();
+    wettedCell_.clear();
+    wettedPoints_.clear();
     nWetted_ = 0;
     fluidForce_ = Zero;
+    fluidForceUncavitated_ = Zero;
     if (!fluidForces_)
     {
         return;
@@ -385,6 +414,130 @@ bool Foam::fluidCoupling::mapSolid(const fdem::solid& solid, const bool force)
     volVectorField& Us = mesh_.lookupObjectRef<volVectorField>("Usolid");
     lastMap_ = mapping_->map(dim, points, velocities, alpha, Us);
     return true;
+}
+
+
+void Foam::fluidCoupling::solidAdvanced()
+{
+    advancedCell_ = wettedCell_;
+    advancedPoints_ = wettedPoints_;
+}
+
+
+void Foam::fluidCoupling::mapInflow(fdem::solid& solid)
+{
+    fdem::poreFlow* flow = solid.flowPtr();
+    if (!massExchange_ || !flow)
+    {
+        return;
+    }
+    const volScalarField& p = mesh_.lookupObject<volScalarField>(pName_);
+    volScalarField& inflow =
+        mesh_.lookupObjectRef<volScalarField>("solidInflow");
+    volScalarField& coeff =
+        mesh_.lookupObjectRef<volScalarField>("solidInflowCoeff");
+    scalarField& s0 = inflow.primitiveFieldRef();
+    scalarField& s1 = coeff.primitiveFieldRef();
+    const int dim = solid.dim();
+    // 2D: the solid's volumes are per metre, the fluid's cells one mesh
+    // depth deep
+    const scalar depth = dim == 2 ? mesh_.bounds().span().z() : 1;
+    const scalarField& V = mesh_.V();
+
+    // What the links took in the step the fluid has just solved, with its
+    // pressure now: no longer owed
+    for (size_t q = 0; q < linkCell_.size(); ++q)
+    {
+        const label c = linkCell_[q];
+        const scalar v = linkCoeff_[q]*rhoFluid_*p[c] + linkConst_[q];
+        owed_[c] -= v*depth/V[c];
+        waterTaken_ += v;
+    }
+
+    // What the rock took through the wetted faces of its advance is owed
+    const std::vector<double>& exchanged = flow->exchanged();
+    std::vector<int> nFaces(exchanged.size(), 0);
+    for (const int i : advancedPoints_)
+    {
+        ++nFaces[i];
+    }
+    for (size_t f = 0; f < advancedCell_.size(); ++f)
+    {
+        scalar volume = 0;
+        for (int k = 0; k < dim; ++k)
+        {
+            const int i = advancedPoints_[f*dim + k];
+            volume += exchanged[i]/nFaces[i];
+        }
+        const label c = advancedCell_[f];
+        owed_[c] += volume*depth/V[c];
+        waterToRock_ += volume;
+    }
+    flow->clearExchanged();
+
+    // The links of the next step, from the faces the rock has just used
+    for (const label c : sinkCells_)
+    {
+        s0[c] = 0;
+        s1[c] = 0;
+    }
+    sinkCells_.clear();
+    linkCell_.clear();
+    linkCoeff_.clear();
+    linkConst_.clear();
+    const scalar dt = mesh_.time().deltaTValue();
+    for (size_t f = 0; f < advancedCell_.size(); ++f)
+    {
+        const label c = advancedCell_[f];
+        for (int k = 0; k < dim; ++k)
+        {
+            const int i = advancedPoints_[f*dim + k];
+            const scalar A = flow->admittance(i, dt)/nFaces[i];
+            if (!(A > 0))
+            {
+                continue;
+            }
+            const scalar pRock = flow->pointPressure(i);
+            const scalar steady = dt*flow->conductionFlux(i)/nFaces[i];
+            // Linear in the cell's pressure, except where the water
+            // cavitates: the rock is held at the floor there (its mouth
+            // pressure is clipped), so the link takes that, explicitly
+            const bool cavitating =
+                rhoFluid_*p[c] + backPressure_ < minPressure_;
+            const scalar coeffA = cavitating ? 0 : A;
+            const scalar constV =
+                steady
+              + (cavitating ? A*(minPressure_ - pRock) : A*(backPressure_ - pRock));
+            linkCell_.push_back(c);
+            linkCoeff_.push_back(coeffA);
+            linkConst_.push_back(constV);
+            s1[c] += rhoFluid_*coeffA*depth/V[c];
+            s0[c] += constV*depth/V[c];
+            sinkCells_.push_back(c);
+        }
+    }
+
+    // A quarter of each debt paid in the next step; debts paid to
+    // round-off forgotten
+    for (auto it = owed_.begin(); it != owed_.end(); )
+    {
+        const label c = it->first;
+        const scalar pay = 0.25*it->second;
+        s0[c] += pay;
+        sinkCells_.push_back(c);
+        it->second -= pay;
+        waterTaken_ += pay*V[c]/depth;
+        if (mag(it->second) < 1e-15)
+        {
+            it = owed_.erase(it);
+        }
+        else
+        {
+            ++it;
+        }
+    }
+    inflow.correctBoundaryConditions();
+    coeff.correctBoundaryConditions();
 }
 
 

@@ -32,6 +32,39 @@ Description
     2. solid -> fluid: alphaSolid and Usolid are mapped onto the fluid mesh
        by a run-time selected solidToFluidMapping (conservative).
 
+    3. The water that enters the rock (fdemSolid's poreWater: matrix and
+       crack flow, the wetted points held at the fluid's pressure) leaves
+       the fluid (fluidMassExchange, default yes). The incompressible
+       fluid cannot give a volume in one step without an impulse of
+       pressure, the whole water column at once, and the rock's uptake
+       follows that pressure: a sink taken explicitly, one step late,
+       makes the mouth pressures oscillate and grow (measured: a blow-up
+       within 8 steps, and within 16 with the debt paid over 4 us). So the
+       sink is implicit in the fluid's pressure: each wetted face's fluid
+       cell c and each of its points i are a link that over the next
+       step takes
+
+           v = A (rho_f p_c + p_back - p_i) + dt (K p)_i,
+           A = S_i + dt K_ii
+
+       (the flow's admittance(): the point's storage and own conductance,
+       and its conductionFlux(), the flow along the rock at a steady
+       mouth pressure, in equal shares to its wetted faces; p_i the
+       point's pressure at the step's start): the rock's own uptake with
+       its neighbours held, ibPimpleFoam's solidInflowCoeff p +
+       solidInflow. The rock, its mouths held at the fluid's new
+       pressure, takes what it takes (the flow's exchanged(), a point's
+       in equal shares to its wetted faces); the difference (the
+       neighbours' response) is owed by the cell and paid a quarter each
+       step. Where the cell's pressure is below the cavitation floor
+       when the links are made, the rock's mouth is held at the floor
+       and the link takes A (p_min - p_i) + dt (K p)_i, explicitly. The
+       water is conserved: the fluid loses what the rock gains, late by
+       the debt (coupling.dat: waterToRock, waterTaken). The fluid
+       leaving takes its momentum. A restart forgets the debt and the
+       links (its first step takes no water: a few steps' flow).
+       fluidMassExchange no: the water is created in the rock, as before.
+
     Pressure sign: pressures positive in compression; the traction pushes
     into the solid. p_back is the back pressure (the initial water
     pressure acting on the rock). Water cavitates instead of pulling: the
@@ -60,6 +93,7 @@ Usage
         p            | kinematic pressure field name       | no       | p
         U            | velocity field name                 | no       | U
         mapping      | solidToFluidMapping dictionary      | no       | { model exactOverlap; }
+        fluidMassExchange | take the water that enters the rock from the fluid (a sink in its continuity) | no | yes
         mapInterval  | map every N-th step, and whenever joints broke since the last map (the mapping can cost more than the solid: rock moves microns per step) | no | 1
     \endtable
 
@@ -75,6 +109,8 @@ SourceFiles
 #include "volFields.H"
 #include "solidToFluidMapping.H"
 #include "solid.H"
+
+#include <unordered_map>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -127,10 +163,42 @@ class fluidCoupling
         label nWetted_;
         vector fluidForce_;
 
+        //- The same without the cavitation floor: the force the
+        //  incompressible fluid exerts (Newton's third law's check)
+        vector fluidForceUncavitated_;
+
         //- The fluid cell of each face's sample point at the last step
         //  (boundary facets, then two per crack): the rock moves microns a
         //  step, so the cell rarely changes and the search is skipped
         std::vector<label> sampleCell_;
+
+        //- Take the water the rock takes from the fluid?
+        bool massExchange_;
+
+        //- The wetted faces of the last applyFluidForces: the fluid cell
+        //  each was sampled in and its dim mesh points (the flow's); and
+        //  those of the faces the solid's last advance used
+        std::vector<label> wettedCell_;
+        std::vector<int> wettedPoints_;
+        std::vector<label> advancedCell_;
+        std::vector<int> advancedPoints_;
+
+        //- The links of the fluid's next step: fluid cell, and the water
+        //  each takes, linkCoeff rho_f p_c + linkConst [m^3; m^2 in 2D]
+        std::vector<label> linkCell_;
+        std::vector<scalar> linkCoeff_;
+        std::vector<scalar> linkConst_;
+
+        //- Water each fluid cell owes the rock, per cell volume
+        std::unordered_map<label, scalar> owed_;
+
+        //- The cells given a sink at the last mapInflow
+        std::vector<label> sinkCells_;
+
+        //- Water that entered the rock through the wetted faces, and
+        //  water the fluid gave, since this run's start [m^3; m^2 in 2D]
+        scalar waterToRock_;
+        scalar waterTaken_;
 
         //- Steps until a face found outside the fluid (or dry: its sample
         //  point outside the mesh) is searched for again: failed searches
@@ -188,6 +256,20 @@ public:
         //  forced; returns whether it mapped
         bool mapSolid(const fdem::solid& solid, const bool force = false);
 
+        //- The solid has advanced with the wetted faces of the last
+        //  applyFluidForces
+        void solidAdvanced();
+
+        //- Book the water the fluid gave in its last step and the rock
+        //  took in its last advance; set the sink of the fluid's next
+        //  step (step 3)
+        void mapInflow(fdem::solid& solid);
+
+        //- Water that entered the rock through the wetted faces, and
+        //  water the fluid gave, since this run's start [m^3; m^2 in 2D]
+        scalar waterToRock() const { return waterToRock_; }
+        scalar waterTaken() const { return waterTaken_; }
+
         //- Statistics of the last mapping
         const solidToFluidMapping::mappingStatistics& lastMap() const
         {
@@ -199,6 +281,13 @@ public:
 
         //- Total fluid force on the solid at the last step [N; N/m in 2D]
         const vector& fluidForce() const { return fluidForce_; }
+
+        //- The same with the fluid's pressure not bounded by cavitation:
+        //  what the incompressible fluid pushes with [N; N/m in 2D]
+        const vector& fluidForceUncavitated() const
+        {
+            return fluidForceUncavitated_;
+        }
 
         //- Whether a point of the solid (2D: x, y) lies within the fluid
         //  mesh's bounds

@@ -7,6 +7,12 @@ Checks:
   a jet turned parallel to a wide plate delivers to it: 15 % (the jet
   entrains ambient fluid and the plate is 8 b wide), averaged over the
   last third of the run;
+- newtonThirdLaw: the force the solid receives (coupling.dat, the
+  sampled traction) and the force the fluid loses to it (the solver's
+  momentum exchange, the penalty integral, plus the push of the pressure
+  inside the body on the walls it rests on: "on the wetted surface" in
+  the log, Foam::immersedBodyForce) agree within 2 % over the last third
+  (measured 0.5 %);
 - the mapped solid volume: the conservation of alphaSolid, 0.5 %;
 - the coupled solid stays quiet: its kinetic energy at the end below 1 %
   of its elastic energy (no added-mass instability);
@@ -17,6 +23,10 @@ Checks:
 - badRelaxationRefused, badMethodRefused: strongCouplingCoeffs with
   relaxation 1.5 or method newton stop with a FatalIOError naming the
   entry, the value and what is allowed.
+- misspeltCoeffRefused, misspeltEntryRefused, misspeltImmersedRefused:
+  a misspelt entry of strongCouplingCoeffs (relaxtion), of fdemSolid
+  (minPresure) or of immersedBodyProperties (penaltyFacter) stops the run
+  with a FatalIOError naming it, the nearest allowed entry and the list;
 - missingSolidStops: an fdemSolid that cannot be built (its properties
   file missing) stops ibPimpleFoam with a FatalError naming it;
 - restartRefused: a start from a write time (startFrom latestTime) whose
@@ -40,6 +50,11 @@ tail = cp[2 * len(cp) // 3:]
 Fy = sum(r['Fy'] for r in tail) / len(tail)
 rho, U, b = 1000.0, 1.0, 0.01
 c.close('jetForce', -Fy, rho * U**2 * b, 0.15, unit=' N/m')
+wetted = [float(l.split('(')[1].split()[1])
+          for l in open(os.path.join(run, 'log.ibPimpleFoam'))
+          if l.startswith('immersedBody: on the wetted surface')]
+tailW = wetted[2 * len(wetted) // 3:]
+c.close('newtonThirdLaw', Fy, sum(tailW) / len(tailW), 0.02, unit=' N/m')
 err = max(abs(r['mappingError']) for r in cp)
 c.true('alphaConservation', err <= 5e-3,
        f'max |sum(alphaSolid V) - V_solid| / V_solid = {err:.3g} over {len(cp)} steps (tol 5e-3)')
@@ -59,6 +74,16 @@ c.refused('badRelaxationRefused', os.path.join(run, 'badRelaxation'), 'log.ibPim
           ("'relaxation' = 1.5", 'allowed 0 < relaxation <= 1'), 'FOAM FATAL IO ERROR')
 c.refused('badMethodRefused', os.path.join(run, 'badMethod'), 'log.ibPimpleFoam',
           ("'method' = newton", 'allowed aitken, IQNILS'), 'FOAM FATAL IO ERROR')
+c.refused('misspeltCoeffRefused', os.path.join(run, 'misspeltCoeff'), 'log.ibPimpleFoam',
+          ("unknown entry 'relaxtion'", "did you mean 'relaxation'", 'allowed:'),
+          'FOAM FATAL IO ERROR')
+c.refused('misspeltEntryRefused', os.path.join(run, 'misspeltEntry'), 'log.ibPimpleFoam',
+          ("unknown entry 'minPresure'", "did you mean 'minPressure'", 'allowed:'),
+          'FOAM FATAL IO ERROR')
+c.refused('misspeltImmersedRefused', os.path.join(run, 'misspeltImmersed'),
+          'log.ibPimpleFoam',
+          ("unknown entry 'penaltyFacter'", "did you mean 'penaltyFactor'",
+           'immersedBodyProperties'), 'FOAM FATAL IO ERROR')
 c.refused('missingSolidStops', os.path.join(run, 'noSolid'), 'log.ibPimpleFoam',
           ('could not be built', 'fdemPropertiesMissing'))
 c.refused('restartRefused', os.path.join(run, 'restart'), 'log.ibPimpleFoam',

@@ -16,6 +16,12 @@ same to the bit:
   broke after the restart (the fracture went on through it);
 - seriesContinues: the restarted run's VTK series lists the frames of the
   one-go run, at the same times, none twice;
+- killedRestarts: the run writing every 2 steps killed (kill -9) at 25,
+  45 and 65 % of its run: each was killed, every write time it left but
+  the newest holds a state, its VTK series lists only files that are
+  there and whole, its .dat tables are whole but perhaps their last line;
+  restarted from the write time before the newest, it ends in the one-go
+  run's state to the bit;
 - truncatedRefused: a state cut short (a file written half) stops the run
   with a FatalError that says so;
 - otherMeshRefused: the state of another mesh (h 1 mm) stops it, naming
@@ -85,6 +91,37 @@ ok = len(t1) == len(t2) and all(abs(a - b) <= 1e-9*max(abs(a), 1e-12)
 c.true('seriesContinues', ok,
        f"VTK frames: one go {len(f1)}, restarted {len(f2)} (same times, none twice, "
        f"all on disk: {ok})")
+
+# Killed runs
+notes, good = [], True
+for k in (25, 45, 65):
+    killed = os.path.join(run, f'killed{k}')
+    status = int(open(os.path.join(killed, 'exitStatus')).read())
+    times = open(os.path.join(killed, 'writeTimes')).read().split()
+    states = [os.path.isfile(os.path.join(killed, t, 'fdemSolid', 'state'))
+              for t in times]
+    listed = series(killed)
+    whole = all(os.path.isfile(os.path.join(killed, 'VTK', f)) and
+                open(os.path.join(killed, 'VTK', f), 'rb').read().rstrip()
+                .endswith(b'</VTKFile>') for _, f in listed)
+    tables = True
+    for name in ('energy.dat', 'cracks.dat'):
+        path = glob.glob(os.path.join(killed, 'postProcessing', 'fdemSolid', '0', name))
+        if not path:
+            tables = False
+            continue
+        rows = [l for l in open(path[0]) if l.strip() and not l.startswith('#')]
+        width = len(rows[0].split()) if rows else 0
+        tables = tables and all(len(r.split()) == width for r in rows[:-1])
+    restarted = solid_state(killed + 'Restart')
+    ok = status == 137 and len(times) >= 2 and all(states[:-1]) and whole and \
+        tables and restarted == b1 and len(b1) > 0
+    good = good and ok
+    notes.append(f"{k} %: exit {status}, {len(times)} write times ({sum(states)} with "
+                 f"a state), {len(listed)} VTK frames whole {whole}, tables {tables}, "
+                 f"restarted from {times[-2] if len(times) > 1 else '-'} s: end state "
+                 f"{'the same' if restarted == b1 else 'DIFFERENT'}")
+c.true('killedRestarts', good, '; '.join(notes))
 
 c.refused('truncatedRefused', os.path.join(run, 'truncated'), 'log.fdemSolidFoam',
           ('the state ends early',), 'FOAM FATAL ERROR')

@@ -51,15 +51,42 @@ With the water in the rock (<rock>Water: the tutorial's default, pores
 drained by Darcy-Forchheimer with each rock's permeability, water along
 the damaged and broken joints by the cubic law; README.md):
 - waterDeepens: Gildehaus' cracks started reach deeper below the jet
-  than dry (the report's pore-pressure cases: cracks over a wider area
-  beneath the jet; measured 7.1 mm against 0.63 mm);
+  (within 10 mm of the axis) than dry (the report's pore-pressure cases:
+  cracks over a wider area beneath the jet; measured 7.1 mm against
+  0.63 mm);
 - waterDortmundBelow: Dortmund (k 2e-16 m^2) starts fewer cracks than
   Gildehaus (1e-12 m^2) (measured 56 against 316);
 - waterBasaltNoRemoval: basalt breaks no joint and loses nothing;
 - waterConserved: the water in the rock is what came in plus what the
-  cracks took up at joining, to 1e-9 of it (flow.dat), every rock;
+  cracks took up at joining, to 1e-8 of it (flow.dat's 9 digits),
+  every rock;
 - <rock>WaterReachedEnd, waterQuiet (energy balance, the water's work
-  booked, within 5 % of the external work, every rock).
+  booked, within 5 % of the external work, every rock);
+- waterToRockIsInflow: the water that entered the rock through the wetted
+  faces (coupling.dat waterToRock) is the flow's inflow (flow.dat), to
+  1e-8 (the files' digits): every point that takes water is a wetted
+  face's;
+- fluidPaysRock: the fluid gave the rock what it took (waterTaken against
+  waterToRock), within 2 % (the debt of the last steps; measured 0.2 %
+  for Gildehaus), every rock;
+- newtonThirdLaw: the traction the dry Gildehaus slab receives, without
+  the cavitation floor (coupling.dat F*Uncavitated), against the force
+  the fluid loses to it (the solver's momentum exchange plus the push of
+  the pressure inside the slab on the wall under it, "on the wetted
+  surface" in the log), mean over each third of the run: within 3 % in
+  the first (the jet's start-up; measured 1.1 %), 15 % in the others
+  (measured 6 % and 11 %: the sampled traction leaves out the momentum
+  that the jet turns within the half cell above the face). With the
+  floor the rock's load is 81 % above the fluid's force in the last
+  third (63 % above the traction without it): the suction the
+  incompressible water exerts and real water cannot (README.md); that
+  difference is the model's, not checked;
+- fluidContinuity: the fluid's net inflow through its boundary is the
+  water the rock takes from it, step by step: sum |inflow - sink| dt
+  within 1 % of sum |sink| dt for Gildehaus, which takes the most (the
+  pressure solver's tolerance; measured 0.1 %; Dortmund's and basalt's
+  sinks, 20-25 times smaller, are printed: the same absolute continuity
+  error is 0.4-1.2 % of them).
 """
 import os
 import re
@@ -156,9 +183,10 @@ for rock, v in w.items():
           f"eroded {v['eroded']*1e6:.3g} mm2, wall {v['wall']:.0f} s")
 gw, dw, bw = w['gildehaus'], w['dortmund'], w['basalt']
 c.true('waterDeepens', gw['started'] > 0 and g['started'] > 0
-       and gw['startedDepthMax'] > 2*g['startedDepthMax'],
-       f"Gildehaus cracks started to {gw['startedDepthMax']*1e3:.2f} mm with "
-       f"water, {g['startedDepthMax']*1e3:.2f} mm dry (need twice as deep)")
+       and gw['startedDepthJet'] > 2*g['startedDepthJet'],
+       f"Gildehaus cracks started to {gw['startedDepthJet']*1e3:.2f} mm beneath "
+       f"the jet (|x| <= 10 mm) with water, {g['startedDepthJet']*1e3:.2f} mm dry "
+       f"(need twice as deep)")
 c.true('waterDortmundBelow', dw['started'] < gw['started'],
        f"cracks started with water: Dortmund {dw['started']}, Gildehaus "
        f"{gw['started']} (need Dortmund fewer)")
@@ -170,8 +198,58 @@ for rock in w:
     fl = table(os.path.join(run, rock + 'Water'), 'flow.dat')[-1]
     inflow, added, stored = fl[6], fl[7], fl[8]
     worstW = max(worstW, abs(stored - inflow - added)/max(abs(stored), abs(inflow), 1e-30))
-c.true('waterConserved', worstW <= 1e-9,
-       f"max |stored - inflow - added|/stored over the rocks = {worstW:.3g} (tol 1e-9)")
+c.true('waterConserved', worstW <= 1e-8,
+       f"max |stored - inflow - added|/stored over the rocks = {worstW:.3g} "
+       f"(tol 1e-8: flow.dat's 9 digits)")
+
+# Newton's third law, dry Gildehaus
+cp = table(os.path.join(run, 'gildehaus'), 'coupling.dat')
+wet = [float(l.split('(')[1].split()[1])
+       for l in open(os.path.join(run, 'gildehaus', 'log.ibPimpleFoam'))
+       if l.startswith('immersedBody: on the wetted surface')]
+n = min(len(cp), len(wet))
+errs = []
+for a, b in ((0, n//3), (n//3, 2*n//3), (2*n//3, n)):
+    Fu = sum(row[13] for row in cp[a:b])/(b - a)
+    Fw = sum(wet[a:b])/(b - a)
+    errs.append(abs(Fu - Fw)/abs(Fw))
+c.true('newtonThirdLaw', n > 30 and errs[0] <= 0.03 and max(errs[1:]) <= 0.15,
+       f"traction without the floor against the fluid's force on the wetted "
+       f"surface, by thirds of the run: {', '.join(f'{100*e:.1f} %' for e in errs)} "
+       f"(tol 3 %, 15 %, 15 %; {n} steps)")
+
+# The water the rock takes leaves the fluid (fluidMassExchange)
+worstR = worstP = worstC = 0
+for rock in w:
+    case = os.path.join(run, rock + 'Water')
+    cp = table(case, 'coupling.dat')[-1]
+    toRock, taken = cp[10], cp[11]
+    inflow = table(case, 'flow.dat')[-1][6]
+    worstR = max(worstR, abs(toRock - inflow)/max(abs(inflow), 1e-30))
+    worstP = max(worstP, abs(taken - toRock)/max(abs(toRock), 1e-30))
+    sink = miss = 0.0
+    for line in open(os.path.join(case, 'log.ibPimpleFoam')):
+        m = re.match(r'immersedBody: water into the solid = (\S+) m\^3 this '
+                     r'step \((\S+) m\^3/s\), net inflow through the boundary '
+                     r'= (\S+) m\^3/s', line)
+        if m:
+            v, q, qb = map(float, m.groups())
+            sink += abs(v)
+            miss += abs(qb - q)*(v/q if q else 0)
+    if rock == 'gildehaus':
+        worstC = miss/max(sink, 1e-300)
+    print(f"    {rock} with water: {toRock:.4g} m2 into the rock (flow.dat "
+          f"{inflow:.4g}), {taken:.4g} m2 from the fluid; fluid continuity "
+          f"{miss:.3g} of {sink:.3g} m3")
+c.true('waterToRockIsInflow', worstR <= 1e-8,
+       f"max |waterToRock - inflow|/inflow over the rocks = {worstR:.3g} "
+       f"(tol 1e-8: the .dat files' 9 digits)")
+c.true('fluidPaysRock', worstP <= 0.02,
+       f"max |waterTaken - waterToRock|/waterToRock over the rocks = {worstP:.3g} "
+       f"(tol 0.02)")
+c.true('fluidContinuity', worstC <= 0.01,
+       f"Gildehaus: sum|boundary inflow - sink| dt / sum|sink| dt = "
+       f"{worstC:.3g} (tol 0.01)")
 reached_end(c, {k + 'Water': v for k, v in w.items()}, endTime)
 worstE = max(energy_balance(run, rock + 'Water') for rock in w)
 c.true('waterQuiet', worstE <= 0.05,

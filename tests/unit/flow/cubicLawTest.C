@@ -14,7 +14,13 @@ Description
         its water to round-off (1e-12 relative) while the faces move and
         the pressures change, with the undrained response dp = -K_f
         dV/V of a single crack's water (1e-6);
-      - a dry crack (not connected to water) carries none.
+      - a dry crack (not connected to water) carries none;
+      - the water the fluid gives: the water exchanged at the wetted and
+        fixed-pressure points (their storage and their flux, per point)
+        sums to the inflow, the change of the water in the rock, to
+        round-off (1e-12 relative) through a transient with moving faces
+        and changing mouth pressure; what the fluid coupling takes of it
+        is booked as fromFluid, the rest as fromBoundaries.
 
 \*---------------------------------------------------------------------------*/
 
@@ -193,4 +199,64 @@ TEST(cubicLaw, dryCrackCarriesNone)
     f.addWetted(&n, 1, 1e6);
     f.solve(s.x, 1e-6, cracked);
     EXPECT_EQ(f.statistics().nWetCracks, 4);
+}
+
+
+TEST(cubicLaw, exchangedWaterIsTheInflow)
+{
+    const double L = 0.01, h = 0.001, w = 20e-6;
+    strip s(L, h, 10, w);
+    const int i1 = pointAt(s.mesh, 0, 0), i2 = pointAt(s.mesh, L, 0);
+    // The far end a fixed-pressure boundary, the near end the fluid's
+    fdem::poreFlow f(s.d, s.flow, s.elementMaterial, s.materials, {i2}, {0.2e6});
+    std::vector<double> cracked(s.d.nJoints_, 0.0);
+    for (const int j : jointsOnLine(s.d, 0, 0, L)) cracked[j] = 1;
+    const int n1 = nodeOfPoint(s.d, i1);
+
+    const int nv = 3;
+    double worst = 0, counted = 0;
+    for (int k = 1; k <= 12; ++k)
+    {
+        // The mouth pressure rises and falls, the crack opens unevenly
+        f.clearWetted();
+        f.addWetted(&n1, 1, 1e6*(1 + std::sin(0.7*k)));
+        for (int e = 0; e < s.d.nElements_; ++e)
+        {
+            double yc = 0;
+            for (int r = 0; r < nv; ++r) yc += s.d.X0_[1][e*nv + r]/nv;
+            for (int q = 0; q < nv; ++q)
+            {
+                const int n = e*nv + q;
+                if (yc > 0 && std::abs(s.d.X0_[1][n]) < 1e-12)
+                {
+                    s.x[1][n] = 2e-10*k*(1 + s.d.X0_[0][n]/L);
+                }
+            }
+        }
+        f.update(s.x);
+        f.solve(s.x, 2e-7, cracked);
+        const std::vector<double>& ex = f.exchanged();
+        const double sum = counted + std::accumulate(ex.begin(), ex.end(), 0.0);
+        const double inflow = f.statistics().inflow;
+        worst = std::max(worst, std::abs(sum - inflow)/std::abs(inflow));
+        // Only the wetted and the fixed point exchange water
+        for (size_t i = 0; i < ex.size(); ++i)
+        {
+            if (int(i) != i1 && int(i) != i2)
+            {
+                EXPECT_EQ(ex[i], 0.0) << "point " << i;
+            }
+        }
+        if (k%4 == 0)
+        {
+            // A fluid coupling takes what it owes and starts again
+            counted += std::accumulate(ex.begin(), ex.end(), 0.0);
+            f.clearExchanged();
+        }
+    }
+    std::printf("  exchanged water: at the wetted and fixed points, against the inflow "
+        "worst %.2e (tol 1e-12); inflow %.6e m^2, %.6e of it taken at the clears\n",
+        worst, f.statistics().inflow, counted);
+    EXPECT_LT(worst, 1e-12);
+    EXPECT_GT(f.statistics().inflow, 0);
 }

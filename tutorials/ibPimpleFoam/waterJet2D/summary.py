@@ -128,9 +128,11 @@ def started_extent(d, up):
     """Where the cracks started in solid frame d (damage is irreversible:
     the last frame has them all): the elements with damage > 0 (their
     largest joint damage), their off-axis extent (2D |x|, 3D r; largest
-    and root-mean-square) and depth below the top: the "cracked area"."""
+    and root-mean-square) and depth below the top: the "cracked area";
+    and the depth beneath the jet (within 10 mm of the axis)."""
     import numpy as np
-    out = dict(startedOffMax=0.0, startedOffRms=0.0, startedDepthMax=0.0)
+    out = dict(startedOffMax=0.0, startedOffRms=0.0, startedDepthMax=0.0,
+               startedDepthJet=0.0)
     if not d.get('damage'):
         return out
     P = np.array(d['Points'])
@@ -141,6 +143,9 @@ def started_extent(d, up):
         out.update(startedOffMax=float(off[hit].max()),
                    startedOffRms=float(np.sqrt(np.mean(off[hit]**2))),
                    startedDepthMax=float(P[:, up].max() - C[hit, up].min()))
+        jet = hit & (off <= 0.01)
+        if jet.any():
+            out['startedDepthJet'] = float(P[:, up].max() - C[jet, up].min())
     return out
 
 
@@ -257,7 +262,8 @@ def results(case='.'):
             m = re.search(r'\bft\s+([-+0-9.eE]+)\s*;', open(rf).read())
             r['ft'] = float(m.group(1)) if m else 0.0
     xsOver = []
-    r.update(startedOffMax=0.0, startedOffRms=0.0, startedDepthMax=0.0)
+    r.update(startedOffMax=0.0, startedOffRms=0.0, startedDepthMax=0.0,
+             startedDepthJet=0.0)
     lastFrame = -1.0
     r.update(recoveredTension=0.0, recoveredTensionTime=0.0,
              recoveredTensionX=0.0, recoveredTensionDepth=0.0,
@@ -358,7 +364,8 @@ def main():
           + (f"; first {r['firstStartedMode']} at "
              f"{r['firstStartedTime']*1e6:.1f} us; within {ax} <= "
              f"{r['startedOffMax']*1e3:.2f} mm (rms {r['startedOffRms']*1e3:.2f}"
-             f" mm), {r['startedDepthMax']*1e3:.2f} mm deep"
+             f" mm), {r['startedDepthMax']*1e3:.2f} mm deep "
+             f"({r['startedDepthJet']*1e3:.2f} mm within 10 mm of the axis)"
              if r['started'] else ""))
     print(f"  cracks (broken joints): {r['cracks']}: tensile {r['tensile']} "
           f"({100*r['tensile']/n:.0f} %), shear {r['shear']} "

@@ -169,8 +169,8 @@ struct simplexElement
         }
     }
 
-    //- ln J of one element
-    static inline double lnJ
+    //- J = det F of one element (<= 0: inverted)
+    static inline double J
     (
         const double x[Dim + 1][Dim],
         const mat& DmInv
@@ -181,7 +181,17 @@ struct simplexElement
         {
             for (int i = 0; i < Dim; ++i) Ds(i, k-1) = x[k][i] - x[0][i];
         }
-        return std::log(Ds.determinant()*DmInv.determinant());
+        return Ds.determinant()*DmInv.determinant();
+    }
+
+    //- ln J of one element (not inverted)
+    static inline double lnJ
+    (
+        const double x[Dim + 1][Dim],
+        const mat& DmInv
+    )
+    {
+        return std::log(J(x, DmInv));
     }
 
     //- Pore pressure [Pa] of one element (p0 without pore pressure; for a

@@ -280,6 +280,9 @@ fdem::poreFlow::poreFlow
     wetSum_.assign(nPoints_, 0.0);
     wetCount_.assign(nPoints_, 0);
     wettedFlux_.assign(nPoints_, 0.0);
+    exchanged_.assign(nPoints_, 0.0);
+    diagK_.assign(nPoints_, 0.0);
+    conductionFlux_.assign(nPoints_, 0.0);
 
     if (fixedPoints.size() != fixedValues.size())
     {
@@ -369,6 +372,18 @@ void fdem::poreFlow::addWetted(const int* nodes, const int n, const double p)
 }
 
 
+void fdem::poreFlow::clearExchanged()
+{
+    std::fill(exchanged_.begin(), exchanged_.end(), 0.0);
+}
+
+
+double fdem::poreFlow::admittance(const int i, const double dt) const
+{
+    return inSystem_[i] ? S_[i] + dt*diagK_[i] : 0.0;
+}
+
+
 bool fdem::poreFlow::wettedPressure(const int i, double& p) const
 {
     if (wetCount_[i] > 0)
@@ -411,13 +426,17 @@ void fdem::poreFlow::capacity(const std::array<std::vector<double>, 3>& x)
     const int nv = dim_ + 1;
     const int nD = int(drained_.size());
 
-    // ln J of the drained elements
+    // ln J of the drained elements; an inverted one (J <= 0: the
+    // fragmentation crushed it) has no pore volume and stops the run
+    int inverted = -1;
+    double invertedJ = 0;
     #pragma omp parallel for schedule(static) if(nD >= 8192)
     for (int q = 0; q < nD; ++q)
     {
         const int e = drained_[q];
         typedef simplexElement<2> e2;
         typedef simplexElement<3> e3;
+        double J = 0;
         if (dim_ == 2)
         {
             double xe[3][2];
@@ -430,7 +449,7 @@ void fdem::poreFlow::capacity(const std::array<std::vector<double>, 3>& x)
             {
                 for (int s = 0; s < 2; ++s) DmInv(r, s) = d_.DmInv_[r*2 + s][e];
             }
-            lnJ_[e] = e2::lnJ(xe, DmInv);
+            J = e2::J(xe, DmInv);
         }
         else
         {
@@ -444,8 +463,27 @@ void fdem::poreFlow::capacity(const std::array<std::vector<double>, 3>& x)
             {
                 for (int s = 0; s < 3; ++s) DmInv(r, s) = d_.DmInv_[r*3 + s][e];
             }
-            lnJ_[e] = e3::lnJ(xe, DmInv);
+            J = e3::J(xe, DmInv);
         }
+        if (J > 0)
+        {
+            lnJ_[e] = std::log(J);
+        }
+        else
+        {
+            #pragma omp critical(poreFlowInverted)
+            {
+                inverted = e;
+                invertedJ = J;
+            }
+        }
+    }
+    if (inverted >= 0)
+    {
+        throw error(msg("poreFlow: element ", inverted, " is inverted (J = ",
+            invertedJ, "): the pore water has no volume there. The solid"
+            " step or its loads crushed it (the fragmentation phase; see the"
+            " energy balance in energy.dat)"));
     }
 
     // Matrix capacity per point (gather), then the cracks' (serial)
@@ -921,25 +959,35 @@ void fdem::poreFlow::solveDim
         p_[i] = sol[r];
         W_[i] = C_[i] + S_[i]*p_[i];
     }
+    // The wetted points' own water changes too (its storage at the new
+    // imposed pressure): water the fluid gives as well
+    std::fill(wettedFlux_.begin(), wettedFlux_.end(), 0.0);
+    std::fill(conductionFlux_.begin(), conductionFlux_.end(), 0.0);
     for (int i = 0; i < nPoints_; ++i)
     {
         if (!isD[i]) continue;
         p_[i] = pD[i];
-        W_[i] = C_[i] + S_[i]*p_[i];
+        const double Wnew = C_[i] + S_[i]*p_[i];
+        exchanged_[i] += Wnew - W_[i];
+        wettedFlux_[i] = (Wnew - W_[i])/dt;
+        W_[i] = Wnew;
     }
     const double storedAfter = std::accumulate(W_.begin(), W_.end(), 0.0);
     stats_.inflow += storedAfter - storedMid;
     stats_.stored = storedAfter;
 
-    // Flow rate from each wetted point into the rock, (K p)_i
-    std::fill(wettedFlux_.begin(), wettedFlux_.end(), 0.0);
+    // Flow rate from each wetted point into the rock: its storage change
+    // and (K p)_i to the free points; their sum is the change of the
+    // stored water (the rows of K sum to 0)
     stats_.inflowRate = 0;
     for (int i = 0; i < nPoints_; ++i)
     {
         if (!isD[i]) continue;
         double q = 0;
         for (int k = kStart_[i]; k < kStart_[i + 1]; ++k) q += kVal_[k]*p_[kCol_[k]];
-        wettedFlux_[i] = q;
+        wettedFlux_[i] += q;
+        conductionFlux_[i] += q;
+        exchanged_[i] += q*dt;
     }
     for (size_t c = 0; c < crackPts.size(); ++c)
     {
@@ -949,11 +997,33 @@ void fdem::poreFlow::solveDim
             if (!isD[i]) continue;
             for (int bb = 0; bb < Dim; ++bb)
             {
-                wettedFlux_[i] += crackK[c][a*3 + bb]*p_[crackPts[c][bb]];
+                const double q = crackK[c][a*3 + bb]*p_[crackPts[c][bb]];
+                wettedFlux_[i] += q;
+                conductionFlux_[i] += q;
+                exchanged_[i] += q*dt;
             }
         }
     }
     for (int i = 0; i < nPoints_; ++i) stats_.inflowRate += wettedFlux_[i];
+
+    // Each point's own conductance (the diagonal of K): its admittance
+    for (int i = 0; i < nPoints_; ++i)
+    {
+        if (!inSystem_[i]) continue;
+        double k = 0;
+        for (int q = kStart_[i]; q < kStart_[i + 1]; ++q)
+        {
+            if (kCol_[q] == i) k += kVal_[q];
+        }
+        diagK_[i] = k;
+    }
+    for (size_t c = 0; c < crackPts.size(); ++c)
+    {
+        for (int a = 0; a < Dim; ++a)
+        {
+            diagK_[crackPts[c][a]] += crackK[c][a*3 + a];
+        }
+    }
 
     // Element pressures of the new state
     const int nv = Dim + 1;

@@ -76,7 +76,12 @@ Description
 
     Wetted points: the fluid coupling reports each wetted face with its
     water pressure (addWetted); a point's value is the mean over its faces.
-    Boundary groups with a porePressure are wetted points always.
+    Boundary groups with a porePressure are wetted points always. The
+    water each such point of imposed pressure gives the rock (its storage
+    change and its flux (K p)_i) is counted point by point (exchanged(),
+    summing to the inflow to round-off) for the fluid coupling, which
+    takes it from the fluid; admittance() and conductionFlux() are what it
+    needs to take it implicitly (Foam::fluidCoupling).
 
 SourceFiles
     poreFlow.C
@@ -235,6 +240,19 @@ class poreFlow
             //- Flow rate from each wetted point into the rock at the last
             //  solve
             std::vector<double> wettedFlux_;
+
+            //- Water that entered the rock at each point of imposed
+            //  pressure since clearExchanged(): what the fluid (or a fixed
+            //  boundary) gave, point by point [m^3; m^2 in 2D]
+            std::vector<double> exchanged_;
+
+            //- Each point's own conductance, the diagonal of K, at the
+            //  last solve (its admittance with S)
+            std::vector<double> diagK_;
+
+            //- Flow from each wetted point into the rock along it, (K p)_i,
+            //  at the last solve (its storage change left out)
+            std::vector<double> conductionFlux_;
 
             //- Pressure of each element (drained: mean of its points, the
             //  cavitation bound applied) [Pa]
@@ -400,6 +418,9 @@ public:
             ar(effectiveMobility_);
             ar(kVal_);
             ar(wettedFlux_);
+            ar(diagK_);
+            ar(conductionFlux_);
+            ar(exchanged_);
             ar(dtSinceSolve_);
             ar(stepsSinceSolve_);
             ar(stats_);
@@ -454,6 +475,26 @@ public:
         //- Flow rate from wetted point i into the rock at the last solve
         //  [m^3/s; m^2/s in 2D] (0 where not wetted)
         double wettedFlux(int i) const { return wettedFlux_[i]; }
+
+        //- Water volume [m^3; m^2 in 2D] that entered the rock at each
+        //  point of imposed pressure (wetted or fixed; negative: left it)
+        //  since the last clearExchanged(): its storage change and its
+        //  flux; the sum is the inflow over that time
+        const std::vector<double>& exchanged() const { return exchanged_; }
+
+        //- Start counting the exchanged water again
+        void clearExchanged();
+
+        //- Flow from wetted point i into the rock along it at the last
+        //  solve, (K p)_i [m^3/s; m^2/s in 2D]: what it takes at a steady
+        //  pressure (0 where not wetted)
+        double conductionFlux(int i) const { return conductionFlux_[i]; }
+
+        //- How much water point i takes per Pa of a change of its
+        //  pressure over a time dt: its storage and its own conductance,
+        //  S_i + dt K_ii [m^3/Pa; m^2/Pa in 2D] (0 where not solved for);
+        //  at least what it takes with its neighbours free
+        double admittance(int i, double dt) const;
 
         //- Number of mesh points
         int nPoints() const { return nPoints_; }

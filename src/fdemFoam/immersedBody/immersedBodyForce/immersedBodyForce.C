@@ -6,6 +6,7 @@
 #include "fvMesh.H"
 #include "fvcDdt.H"
 #include "fvcGrad.H"
+#include "emptyFvPatch.H"
 
 // * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * //
 
@@ -153,6 +154,43 @@ Foam::vector Foam::immersedBodyForce::pressureForce
            *fvc::grad(p)().primitiveField()
            *p.mesh().V()
         )/depth_;
+}
+
+
+Foam::vector Foam::immersedBodyForce::wallContactForce
+(
+    const volScalarField& p
+) const
+{
+    const fvMesh& mesh = p.mesh();
+    vector F(Zero);
+    forAll(mesh.boundary(), patchi)
+    {
+        const fvPatch& patch = mesh.boundary()[patchi];
+        if (patch.coupled() || isA<emptyFvPatch>(patch))
+        {
+            continue;
+        }
+        const scalarField alphaB(alphaSolid_.boundaryField()[patchi].patchInternalField());
+        const scalarField& pB = p.boundaryField()[patchi];
+        const vectorField& Sf = patch.Sf();
+        forAll(Sf, facei)
+        {
+            F += alphaB[facei]*pB[facei]*Sf[facei];
+        }
+    }
+    reduce(F, sumOp<vector>());
+    return rhoRef_*F/depth_;
+}
+
+
+Foam::vector Foam::immersedBodyForce::wettedSurfaceForce
+(
+    const volVectorField& U,
+    const volScalarField& p
+) const
+{
+    return force(U) + wallContactForce(p);
 }
 
 

@@ -37,9 +37,21 @@ Description
     The drag and lift of tests/cases/schaeferTurek are F's components.
     It is the force on a body the fluid surrounds: where a body rests on
     a wall of the fluid mesh (the rock slabs of the water-jet scenes) the
-    pressure inside it, which the penalty leaves free, acts on that wall
-    and enters F. The coupled solid's load is the traction on its wetted
-    faces (Foam::fluidCoupling), the force the fluid outside them loses.
+    pressure inside it, which the penalty leaves free, acts on that wall:
+
+        F_w = rho_f sum_b alphaSolid_b p_b S_b     (wallContactForce)
+
+    over the boundary faces b under the body (S_b outward). Inside the
+    body the penalty balances the pressure gradient, so by Gauss the
+    force of the fluid on the body's wetted surface is
+
+        F_t = F + F_w                             (wettedSurfaceForce)
+
+    the force the fluid loses to the solid and, through the solid's
+    supports, to the wall. The coupled solid's load is the traction
+    sampled on its wetted faces (Foam::fluidCoupling); Newton's third law
+    between the two is tested (tests/cases/jetOnSolid, waterJet2D: the
+    solid's traction against F_t, stated tolerances).
 
     One fluid density for the solver and the coupling: density() reads it
     from constant/transportProperties (entry rho, default 1000, water).
@@ -141,6 +153,18 @@ public:
 
         //- Pressure part -rho_f sum(alphaSolid grad(p) V) (p kinematic)
         vector pressureForce(const volScalarField& p) const;
+
+        //- The pressure inside the body on the walls it rests on,
+        //  rho_f sum_b alphaSolid_b p_b S_b [N; N/m in 2D]
+        vector wallContactForce(const volScalarField& p) const;
+
+        //- The fluid's force on the body's wetted surface, force(U) +
+        //  wallContactForce(p) [N; N/m in 2D]
+        vector wettedSurfaceForce
+        (
+            const volVectorField& U,
+            const volScalarField& p
+        ) const;
 };
 
 
