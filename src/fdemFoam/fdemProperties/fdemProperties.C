@@ -397,6 +397,14 @@ void Foam::fdemProperties::readSettings()
         }
         f.crackFlowModel = w.getOrDefault<word>("crackFlow", "none");
         f.crackFlowCoeffs = readCoeffs(w, f.crackFlowModel);
+        checkEntries
+        (
+            w,
+            {
+                "viscosity", "bulkModulus", "density", "pMin", "interval",
+                "crackFlow", word(f.crackFlowModel + "Coeffs")
+            }
+        );
     }
 
     const vector g = dict.getOrDefault<vector>("gravity", Zero);

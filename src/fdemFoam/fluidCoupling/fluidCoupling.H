@@ -60,7 +60,10 @@ Description
        when the links are made, the rock's mouth is held at the floor
        and the link takes A (p_min - p_i) + dt (K p)_i, explicitly. The
        water is conserved: the fluid loses what the rock gains, late by
-       the debt (coupling.dat: waterToRock, waterTaken). The fluid
+       the debt (coupling.dat: waterToRock, waterTaken; measured 0.2 %
+       by 120 us in 2D, -23 % by 65 us in 3D, where the neighbours'
+       response is larger and the stiff link cancels most of the
+       payment: waterJet3D/README.md). The fluid
        leaving takes its momentum. A restart forgets the debt and the
        links (its first step takes no water: a few steps' flow).
        fluidMassExchange no: the water is created in the rock, as before.

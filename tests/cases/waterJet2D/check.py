@@ -45,7 +45,9 @@ fail. Checked:
   its results are kept: energy.dat reaches the stop time and the solid
   VTK series has a frame there (measured: stops at 80.9 us);
 - badMaxSpeedRefused: maxSpeed -1 is refused (non-zero exit, a
-  FatalIOError naming the entry, the value and what is allowed).
+  FatalIOError naming the entry, the value and what is allowed);
+- misspeltPoreWaterRefused: a misspelt entry of poreWater (intervall)
+  stops the run with a FatalIOError naming it and the nearest allowed.
 
 With the water in the rock (<rock>Water: the tutorial's default, pores
 drained by Darcy-Forchheimer with each rock's permeability, water along
@@ -172,6 +174,9 @@ ok = status != 0 and 'FOAM FATAL IO ERROR' in log and \
     "'maxSpeed' = -1" in log and 'allowed > 0' in log
 c.true('badMaxSpeedRefused', ok,
        f"exit status {status}; FatalIOError names entry, value, allowed: {ok}")
+c.refused('misspeltPoreWaterRefused', os.path.join(run, 'badPoreWater'), 'log.ibPimpleFoam',
+          ("unknown entry 'intervall'", "did you mean 'interval'", 'poreWater'),
+          'FOAM FATAL IO ERROR')
 
 # The water in the rock
 w = {rock: results(os.path.join(run, rock + 'Water'))
