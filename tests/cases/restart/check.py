@@ -16,8 +16,8 @@ same to the bit:
   broke after the restart (the fracture went on through it);
 - seriesContinues: the restarted run's VTK series lists the frames of the
   one-go run, at the same times, none twice;
-- killedRestarts: the run writing every 2 steps killed (kill -9) at 25,
-  45 and 65 % of its run: each was killed, every write time it left but
+- killedRestarts: the run writing every 2 steps killed (kill -9) once it
+  had written 30, 60 and 90 of its 120 write times: each was killed, every write time it left but
   the newest holds a state, its VTK series lists only files that are
   there and whole, its .dat tables are whole but perhaps their last line;
   restarted from the write time before the newest, it ends in the one-go
@@ -94,7 +94,7 @@ c.true('seriesContinues', ok,
 
 # Killed runs
 notes, good = [], True
-for k in (25, 45, 65):
+for k in (30, 60, 90):
     killed = os.path.join(run, f'killed{k}')
     status = int(open(os.path.join(killed, 'exitStatus')).read())
     times = open(os.path.join(killed, 'writeTimes')).read().split()
@@ -117,7 +117,7 @@ for k in (25, 45, 65):
     ok = status == 137 and len(times) >= 2 and all(states[:-1]) and whole and \
         tables and restarted == b1 and len(b1) > 0
     good = good and ok
-    notes.append(f"{k} %: exit {status}, {len(times)} write times ({sum(states)} with "
+    notes.append(f"after {k} writes: exit {status}, {len(times)} write times ({sum(states)} with "
                  f"a state), {len(listed)} VTK frames whole {whole}, tables {tables}, "
                  f"restarted from {times[-2] if len(times) > 1 else '-'} s: end state "
                  f"{'the same' if restarted == b1 else 'DIFFERENT'}")
