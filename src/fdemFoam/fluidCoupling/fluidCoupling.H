@@ -63,9 +63,9 @@ Description
        the debt (coupling.dat: waterToRock, waterTaken; measured 0.2 %
        by 120 us in 2D, -23 % by 65 us in 3D, where the neighbours'
        response is larger and the stiff link cancels most of the
-       payment: waterJet3D/README.md). The fluid
-       leaving takes its momentum. A restart forgets the debt and the
-       links (its first step takes no water: a few steps' flow).
+       payment: waterJet3D/README.md). The fluid leaving takes its
+       momentum. A restart forgets the debt and the links: the water
+       the rock takes in its first step is not taken from the fluid.
        fluidMassExchange no: the water is created in the rock, as before.
 
     Pressure sign: pressures positive in compression; the traction pushes
