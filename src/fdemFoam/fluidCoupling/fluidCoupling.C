@@ -212,13 +212,9 @@ void Foam::fluidCoupling::addFaceForce
     const vector F = t*A;
     fluidForce_ += F;
     ++nWetted_;
-    vector tFree = -(rhoFluid_*p[sampleCell] + backPressure_)*n
-      + rhoFluid_*nu*((G + G.T()) & n);
-    if (dim == 2)
-    {
-        tFree.z() = 0;
-    }
-    fluidForceUncavitated_ += tFree*A;
+    // The same with the suction the floor clipped given back
+    fluidForceUncavitated_ +=
+        F + (pAbs - rhoFluid_*p[sampleCell] - backPressure_)*A*n;
 
     for (int k = 0; k < dim; ++k)
     {
