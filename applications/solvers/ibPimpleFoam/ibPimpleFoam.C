@@ -155,7 +155,7 @@ int main(int argc, char *argv[])
     #include "createImmersedBody.H"
     #include "createUfIfPresent.H"
     #include "CourantNo.H"
-    #include "setInitialDeltaT.H"
+    #include "setInitialDeltaTUnlessRestart.H"
     #include "createFdemSolid.H"
 
     turbulence->validate();

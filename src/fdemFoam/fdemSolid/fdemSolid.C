@@ -485,6 +485,17 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
     (
         new solidVtkOutput(time_.path(), name(), properties_->vtkAscii())
     );
+
+    // Coupled when the application has a fluid mesh (ibPimpleFoam); the
+    // coupling is made before the state is read, which holds its part
+    const fvMesh* fluidMesh =
+        time_.foundObject<fvMesh>(polyMesh::defaultRegion)
+      ? &time_.lookupObject<fvMesh>(polyMesh::defaultRegion)
+      : nullptr;
+    if (fluidMesh)
+    {
+        coupling_.reset(new fluidCoupling(*fluidMesh, dict));
+    }
     if (startTime_ != 0)
     {
         readSolidState(restartFile);
@@ -492,12 +503,9 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
     vtk_->write(*solid_, time_.value());
     writeFileHeaders();
 
-    // Coupled when the application has a fluid mesh (ibPimpleFoam)
-    if (time_.foundObject<fvMesh>(polyMesh::defaultRegion))
+    if (fluidMesh)
     {
-        const fvMesh& mesh =
-            time_.lookupObject<fvMesh>(polyMesh::defaultRegion);
-        coupling_.reset(new fluidCoupling(mesh, dict));
+        const fvMesh& mesh = *fluidMesh;
         coupling_->mapSolid(*solid_, true);
         readCouplingScheme(dict);
         const auto& m = coupling_->lastMap();
@@ -515,7 +523,7 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
                 c,
                 "waterToRock: water that entered the rock through the wetted"
                 " faces, waterTaken: water the fluid gave (fluidMassExchange),"
-                " since this run's start [m^3; m^2 per metre in 2D];"
+                " since the start (restarts go on) [m^3; m^2 per metre in 2D];"
                 " F*Uncavitated: the force without the cavitation floor (the"
                 " incompressible fluid's, for Newton's third law)"
             );
@@ -919,6 +927,15 @@ void Foam::functionObjects::fdemSolid::writeSolidState() const
             ar(timeOrigin_);
             ar(nSubSteps_);
             ar(vtk_->frameTimes());
+            // The fluid coupling's part (the water exchange's links and
+            // debts): a coupled run goes on as if not stopped
+            ar.section("fluidCoupling");
+            const bool coupled = bool(coupling_);
+            ar(coupled);
+            if (coupled)
+            {
+                coupling_->writeState(ar);
+            }
             ar.section("end");
         }
         catch (const std::exception& e)
@@ -954,6 +971,24 @@ void Foam::functionObjects::fdemSolid::readSolidState(const fileName& file)
         ar(timeOrigin_);
         ar(nSubSteps_);
         ar(frames);
+        ar.section("fluidCoupling");
+        bool coupled = false;
+        ar(coupled);
+        if (coupled != bool(coupling_))
+        {
+            throw fdem::error
+            (
+                coupled
+              ? "the state is of a coupled run (ibPimpleFoam) and this run "
+                "has no fluid: restart it with the solver that wrote it"
+              : "the state is of a solid-only run (fdemSolidFoam) and this "
+                "run has a fluid: restart it with the solver that wrote it"
+            );
+        }
+        if (coupled)
+        {
+            coupling_->readState(ar);
+        }
         ar.section("end");
     }
     catch (const std::exception& e)

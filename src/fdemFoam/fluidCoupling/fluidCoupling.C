@@ -537,4 +537,115 @@ void Foam::fluidCoupling::mapInflow(fdem::solid& solid)
 }
 
 
+// * * * * * * * * * * * * * * * * * Restart  * * * * * * * * * * * * * * * //
+
+template<class Archive>
+void Foam::fluidCoupling::transferState(Archive& ar)
+{
+    ar(linkCell_);
+    ar(linkCoeff_);
+    ar(linkConst_);
+    std::vector<label> owedCell;
+    std::vector<scalar> owedVolume;
+    for (const auto& o : owed_)
+    {
+        owedCell.push_back(o.first);
+        owedVolume.push_back(o.second);
+    }
+    ar(owedCell);
+    ar(owedVolume);
+    if (owedVolume.size() != owedCell.size())
+    {
+        throw fdem::error("the fluid coupling's state: debts and their "
+            "cells differ in number (a state cut short or of another "
+            "version)");
+    }
+    owed_.clear();
+    for (size_t q = 0; q < owedCell.size(); ++q)
+    {
+        owed_.emplace(owedCell[q], owedVolume[q]);
+    }
+    ar(sinkCells_);
+    ar(waterToRock_);
+    ar(waterTaken_);
+    ar(sampleCell_);
+    ar(skip_);
+    ar(callsSinceMap_);
+    ar(nCracksAtMap_);
+}
+
+
+void Foam::fluidCoupling::writeState(fdem::stateWriter& ar) const
+{
+    const_cast<fluidCoupling&>(*this).transferState(ar);
+    // The sinks the fluid's next step takes, at the cells that have them
+    std::vector<scalar> inflow, coeff;
+    if (massExchange_ && mesh_.foundObject<volScalarField>("solidInflow"))
+    {
+        const auto& s0 = mesh_.lookupObject<volScalarField>("solidInflow");
+        const auto& s1 = mesh_.lookupObject<volScalarField>("solidInflowCoeff");
+        for (const label c : sinkCells_)
+        {
+            inflow.push_back(s0[c]);
+            coeff.push_back(s1[c]);
+        }
+    }
+    ar(inflow);
+    ar(coeff);
+}
+
+
+void Foam::fluidCoupling::readState(fdem::stateReader& ar)
+{
+    transferState(ar);
+    std::vector<scalar> inflow, coeff;
+    ar(inflow);
+    ar(coeff);
+    const label nCells = mesh_.nCells();
+    const auto outside = [nCells](const std::vector<label>& cells)
+    {
+        for (const label c : cells)
+        {
+            if (c < 0 || c >= nCells) return true;
+        }
+        return false;
+    };
+    std::vector<label> owedCell;
+    for (const auto& o : owed_) owedCell.push_back(o.first);
+    if (outside(linkCell_) || outside(sinkCells_) || outside(owedCell))
+    {
+        throw fdem::error
+        (
+            fdem::msg("the fluid coupling's state names cells beyond this "
+                "fluid mesh's ", nCells, ": written for another mesh (or "
+                "decomposition)")
+        );
+    }
+    if (inflow.empty())
+    {
+        return;
+    }
+    ar.expect(inflow.size(), sinkCells_.size(), "sink cells");
+    ar.expect(coeff.size(), sinkCells_.size(), "sink cells");
+    if (!massExchange_ || !mesh_.foundObject<volScalarField>("solidInflow"))
+    {
+        throw fdem::error
+        (
+            "the state holds the sinks of the fluid mass exchange, and this "
+            "run has none (fluidMassExchange no, or a solver without "
+            "solidInflow): restart with the settings it was written with"
+        );
+    }
+    auto& s0 = mesh_.lookupObjectRef<volScalarField>("solidInflow");
+    auto& s1 = mesh_.lookupObjectRef<volScalarField>("solidInflowCoeff");
+    for (size_t q = 0; q < sinkCells_.size(); ++q)
+    {
+        s0.primitiveFieldRef()[sinkCells_[q]] = inflow[q];
+        s1.primitiveFieldRef()[sinkCells_[q]] = coeff[q];
+    }
+    s0.correctBoundaryConditions();
+    s1.correctBoundaryConditions();
+}
+
+
 // ************************************************************************* //

@@ -64,8 +64,8 @@ Description
        by 120 us in 2D, -23 % by 65 us in 3D, where the neighbours'
        response is larger and the stiff link cancels most of the
        payment: waterJet3D/README.md). The fluid leaving takes its
-       momentum. A restart forgets the debt and the links: the water
-       the rock takes in its first step is not taken from the fluid.
+       momentum. A restart goes on with the links, the sinks and the
+       debts written with the solid's state.
        fluidMassExchange no: the water is created in the rock, as before.
 
     Pressure sign: pressures positive in compression; the traction pushes
@@ -113,7 +113,9 @@ SourceFiles
 #include "solidToFluidMapping.H"
 #include "solid.H"
 
-#include <unordered_map>
+#include "stateArchive.H"
+
+#include <map>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -192,14 +194,15 @@ class fluidCoupling
         std::vector<scalar> linkCoeff_;
         std::vector<scalar> linkConst_;
 
-        //- Water each fluid cell owes the rock, per cell volume
-        std::unordered_map<label, scalar> owed_;
+        //- Water each fluid cell owes the rock, per cell volume (ordered:
+        //  the same sums after a restart)
+        std::map<label, scalar> owed_;
 
         //- The cells given a sink at the last mapInflow
         std::vector<label> sinkCells_;
 
         //- Water that entered the rock through the wetted faces, and
-        //  water the fluid gave, since this run's start [m^3; m^2 in 2D]
+        //  water the fluid gave, since the start [m^3; m^2 in 2D]
         scalar waterToRock_;
         scalar waterTaken_;
 
@@ -227,6 +230,10 @@ class fluidCoupling
             label& skip,
             const bool load
         );
+
+        //- The state's list, one for both directions
+        template<class Archive>
+        void transferState(Archive& ar);
 
         //- The cell holding p: the cached one, one of its neighbours, or
         //  a search of the mesh; -1 outside the mesh
@@ -268,8 +275,15 @@ public:
         //  step (step 3)
         void mapInflow(fdem::solid& solid);
 
+        //- The exchange's state for a restart: the links and sinks of the
+        //  fluid's next step, the debts, the face searches' caches and
+        //  the mapping's schedule (cell labels of this fluid mesh: a
+        //  serial restart)
+        void writeState(fdem::stateWriter& ar) const;
+        void readState(fdem::stateReader& ar);
+
         //- Water that entered the rock through the wetted faces, and
-        //  water the fluid gave, since this run's start [m^3; m^2 in 2D]
+        //  water the fluid gave, since the start [m^3; m^2 in 2D]
         scalar waterToRock() const { return waterToRock_; }
         scalar waterTaken() const { return waterTaken_; }
 

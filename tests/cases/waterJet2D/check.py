@@ -261,37 +261,53 @@ c.true('waterQuiet', worstE <= 0.05,
        f"max |energy balance|/external work with water = {worstE:.3g} (tol 0.05)")
 
 # Restart, fluid and solid together (gildehausRestart: the dry run again
-# from its 105 us write time). The restarted run takes the same steps and
-# starts from the same state (the fluid's fields binary, the solid's
-# state), so its first steps are the one-go run's to the digits printed;
-# then the start-up vortex's shear layers (Re 4e5) amplify the round-off
-# (OpenFOAM restarts its time from the directory's name, 1.05e-4 instead
-# of 1.0499999999999976e-4): measured, the kinetic energies differ by
-# 1e-9 at 109.5 us, 1e-5 at 120 us, the surface nodes under the vortex
-# by up to 0.2 m/s. Checked: equal to 1e-8 to 108 us, within 1e-4 at
-# 120 us, the same cracks started
+# from its 105 us write time; gildehausWaterRestart: the run with the
+# water, whose exchange's links, sinks and debts are in the state). The
+# restarted run takes the same steps and starts from the same state (the
+# fluid's fields binary, the solid's state, the time step written), so
+# its first steps are the one-go run's to the digits printed; then the
+# start-up vortex's shear layers (Re 4e5) amplify the round-off (the
+# mapping's sums, OpenFOAM's time from the directory's name): measured,
+# the kinetic energies differ by 1e-9 at 109.5 us, 1e-5 at 120 us.
+# Checked: equal to 1e-8 to 108 us, within 1e-4 at 120 us, the same
+# cracks started; with the water also the water the rock took and the
+# fluid gave (before the exchange's state was written, the restarted
+# water run's kinetic energy was 24 % off in its first step)
 
 
 def rows(case, name):
     return {round(r[0]*1e9): r for r in table(case, name)}
 
 
-one = os.path.join(run, 'gildehaus')
-two = os.path.join(run, 'gildehausRestart')
-e1, e2 = rows(one, 'energy.dat'), rows(two, 'energy.dat')
-early = [t for t in e2 if t <= 108000]
-dEarly = max(abs(e1[t][1] - e2[t][1])/e1[t][1] for t in early)
-tEnd = max(e2)
-dEnd = abs(e1[tEnd][1] - e2[tEnd][1])/e1[tEnd][1]
-cp1, cp2 = rows(one, 'coupling.dat'), rows(two, 'coupling.dat')
-dF = abs(cp1[tEnd][3] - cp2[tEnd][3])/abs(cp1[tEnd][3])
-cr1 = table(one, 'cracks.dat')[-1]
-cr2 = table(two, 'cracks.dat')[-1]
-c.true('restartSame',
-       len(early) >= 5 and dEarly <= 1e-8 and dEnd <= 1e-4 and dF <= 1e-4
-       and cr1[4] + cr1[-1] == cr2[4] + cr2[-1],
-       f"restarted at 105 us vs one go: kinetic energy rel {dEarly:.3g} over the "
-       f"{len(early)} steps to 108 us (tol 1e-8), {dEnd:.3g} at {tEnd/1e3:.0f} us "
-       f"(tol 1e-4); fluid force Fy rel {dF:.3g} (tol 1e-4); cracks started "
-       f"{cr2[4] + cr2[-1]:.0f} vs {cr1[4] + cr1[-1]:.0f} (need equal)")
+def restart_same(label, case, water):
+    one = os.path.join(run, case)
+    two = os.path.join(run, case + 'Restart')
+    e1, e2 = rows(one, 'energy.dat'), rows(two, 'energy.dat')
+    early = [t for t in e2 if t <= 108000]
+    dEarly = max(abs(e1[t][1] - e2[t][1])/e1[t][1] for t in early)
+    tEnd = max(e2)
+    dEnd = abs(e1[tEnd][1] - e2[tEnd][1])/e1[tEnd][1]
+    cp1, cp2 = rows(one, 'coupling.dat'), rows(two, 'coupling.dat')
+    dF = abs(cp1[tEnd][3] - cp2[tEnd][3])/abs(cp1[tEnd][3])
+    cr1 = table(one, 'cracks.dat')[-1]
+    cr2 = table(two, 'cracks.dat')[-1]
+    ok = (len(early) >= 5 and dEarly <= 1e-8 and dEnd <= 1e-4 and dF <= 1e-4
+          and cr1[4] + cr1[-1] == cr2[4] + cr2[-1])
+    text = (f"restarted at 105 us vs one go: kinetic energy rel {dEarly:.3g} "
+            f"over the {len(early)} steps to 108 us (tol 1e-8), {dEnd:.3g} at "
+            f"{tEnd/1e3:.0f} us (tol 1e-4); fluid force Fy rel {dF:.3g} (tol "
+            f"1e-4); cracks started {cr2[4] + cr2[-1]:.0f} vs "
+            f"{cr1[4] + cr1[-1]:.0f} (need equal)")
+    if water:
+        # coupling.dat: waterToRock, waterTaken (columns 10, 11)
+        dW = max(abs(cp1[tEnd][k] - cp2[tEnd][k])/abs(cp1[tEnd][k])
+                 for k in (10, 11))
+        ok = ok and dW <= 1e-4
+        text += (f"; water into the rock and from the fluid rel {dW:.3g} "
+                 f"(tol 1e-4)")
+    c.true(label, ok, text)
+
+
+restart_same('restartSame', 'gildehaus', False)
+restart_same('restartSameWater', 'gildehausWater', True)
 c.exit()
