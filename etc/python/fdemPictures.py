@@ -530,11 +530,12 @@ def read_fluid(case, t):
 
 def fluid_picture(path, case, t, title, pScale=1e-6,
                   pLabel='p [MPa] (rho p, gauge)', rho=None, solidFrame=None,
-                  outline=None, yFrom=None, view=None):
+                  outline=None, yFrom=None, view=None, length=(1e3, 'mm')):
     """The fluid's velocity magnitude [m/s] and pressure at time t (the
     write nearest t), 2D on the x-y plane (z = min), 3D on y = 0; cells of
     the immersed body (alphaSolid >= 0.5) blank, the rock (solidFrame, the
-    solid's VTK) or an outline(ax) drawn over them."""
+    solid's VTK) or an outline(ax) drawn over them. length: the scale and
+    unit of the axes (the rock is drawn in mm)."""
     times = fluid_times(case)
     if not times:
         raise RuntimeError('no fluid write time')
@@ -548,7 +549,7 @@ def fluid_picture(path, case, t, title, pScale=1e-6,
     faces, owners = plane_faces(g, normal)
     if not faces:
         raise RuntimeError('no fluid faces on the plane')
-    polys = [1e3*X[:, a] for X in faces]
+    polys = [length[0]*X[:, a] for X in faces]
     U = cell_array(g, 'U')
     p = cell_array(g, 'p')
     if U is None or p is None:
@@ -597,8 +598,8 @@ def fluid_picture(path, case, t, title, pScale=1e-6,
         ax.set_xlim(x0, x1)
         ax.set_ylim(y0, y1)
         ax.set_aspect('equal')
-        ax.set_xlabel(view.labels[0])
-        ax.set_ylabel(view.labels[1])
+        ax.set_xlabel(view.labels[0].replace('[mm]', f'[{length[1]}]'))
+        ax.set_ylabel(view.labels[1].replace('[mm]', f'[{length[1]}]'))
     axes[0].set_title(f'{title}: fluid velocity and pressure, t = {t*1e6:.1f} us'
                       f'{view.where}' if t < 1e-2 else
                       f'{title}: fluid velocity and pressure, t = {t:g} s{view.where}',
