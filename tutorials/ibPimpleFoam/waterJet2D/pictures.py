@@ -30,7 +30,8 @@ sys.path.insert(0, os.path.join(os.environ.get('FDEM_PROJECT_DIR')
 try:
     import fdemPictures
 except Exception as e:                                # noqa: BLE001
-    print(f'pictures: none made: {type(e).__name__}: {e}')
+    print(f'pictures: none made: {type(e).__name__}: {e} (etc/python/'
+          f'fdemPictures.py of $FDEM_PROJECT_DIR: . etc/bashrc sets it)')
     sys.exit(0)
 
 case = sys.argv[1] if len(sys.argv) > 1 else '.'
