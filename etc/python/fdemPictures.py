@@ -350,7 +350,7 @@ def solid_picture(path, frame, crackFrame, title, view=None, zoom=None):
                        title_fontsize=8, frameon=False)
         else:
             ax.set_title('zoom', fontsize=9)
-    fig.tight_layout(rect=(0, 0.09 if len(boxes) == 1 else 0.06, 1, 1))
+    fig.tight_layout(rect=(0, 0.09 if len(boxes) == 1 else 0.06, 1, 0.985))
     _finish(fig, path)
 
 
