@@ -507,6 +507,7 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
     {
         const fvMesh& mesh = *fluidMesh;
         coupling_->mapSolid(*solid_, true);
+        warnUnresolvedCracks(mesh);
         readCouplingScheme(dict);
         const auto& m = coupling_->lastMap();
         Info<< type() << ' ' << name() << ": coupled to the fluid mesh ("
@@ -543,6 +544,39 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
         }
     }
     return true;
+}
+
+
+void Foam::functionObjects::fdemSolid::warnUnresolvedCracks
+(
+    const fvMesh& mesh
+) const
+{
+    // A crack wider than the crack flow's largest aperture is the fluid's
+    // (open water); the fluid resolves a gap of two cells: between the
+    // two, its faces would carry no water pressure (Foam::fluidCoupling
+    // loads a face only where the fluid resolves the gap in front of it)
+    const fdem::poreFlow* flow = solid_->flowPtr();
+    if (!flow || !flow->crackFlow())
+    {
+        return;
+    }
+    const scalar depth =
+        solid_->dim() == 2 ? mesh.bounds().span().z() : scalar(1);
+    const scalar vMin = gMin(mesh.V().field());
+    const scalar h =
+        solid_->dim() == 2 ? Foam::sqrt(vMin/depth) : Foam::cbrt(vMin);
+    const scalar wMax = flow->maxCrackAperture();
+    if (wMax < 2*h*(1 - 1e-6))
+    {
+        WarningInFunction
+            << "the crack flow's maxAperture " << wMax << " m ("
+            << properties_->objectPath() << ") is below two of the finest "
+            << "fluid cells, 2 h = " << 2*h << " m: cracks opened between "
+            << "the two are open water the fluid does not resolve, and "
+            << "their faces carry no water pressure. Set maxAperture >= "
+            << 2*h << " m" << endl;
+    }
 }
 
 

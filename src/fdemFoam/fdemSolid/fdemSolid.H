@@ -252,6 +252,10 @@ class fdemSolid
         //- Write the headers of the .dat files
         void writeFileHeaders();
 
+        //- Warn when cracks can open past the crack flow's largest
+        //  aperture and still be narrower than the fluid resolves
+        void warnUnresolvedCracks(const fvMesh& mesh) const;
+
         //- Read couplingScheme and strongCouplingCoeffs
         void readCouplingScheme(const dictionary& dict);
 

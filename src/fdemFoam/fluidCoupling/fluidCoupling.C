@@ -179,6 +179,17 @@ void Foam::fluidCoupling::addFaceForce
     {
         return;
     }
+    // A gap the fluid does not resolve (solid again within two cells of
+    // the face: a crack opening between fragments) is not the fluid's:
+    // its pressure there is the incompressible constraint of the
+    // fragments' motion (measured: 0.3-1.3 GPa in a cell of alphaSolid
+    // 0.48, 1 mm deep, the fragmentation phase of waterJet2D), not water
+    // the jet brings; the crack's water is the crack flow's
+    const label beyond = findCell(c + 1.5*h*n, sampleCell);
+    if (beyond >= 0 && alpha[beyond] >= 0.5)
+    {
+        return;
+    }
 
     const scalar pAbs =
         max(rhoFluid_*p[sampleCell] + backPressure_, minPressure_);

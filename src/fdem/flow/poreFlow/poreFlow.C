@@ -1080,6 +1080,12 @@ double fdem::poreFlow::crackPressure(const int j) const
 }
 
 
+double fdem::poreFlow::maxCrackAperture() const
+{
+    return crackModel_ ? crackModel_->aperture(HUGE_VAL) : 0;
+}
+
+
 double fdem::poreFlow::crackWaterPenalty(const double h) const
 {
     if (!crackModel_) return 0;

@@ -433,6 +433,10 @@ public:
 
         //- Whether crack flow is on, and any element drained
         bool crackFlow() const { return bool(crackModel_); }
+
+        //- The crack model's largest aperture [m]: wider cracks are open
+        //  water, the fluid's (0 without crack flow)
+        double maxCrackAperture() const;
         bool matrixFlow() const { return !drained_.empty(); }
 
         //- Per joint: 1 if its crack carries water (the flow loads its
