@@ -848,6 +848,26 @@ void fdem::solid::setAddedMass(const std::vector<double>& m)
             throw error(msg("added mass ", v, " kg: allowed >= 0"));
         }
     }
+    // The water a fragment drags along moves with it already (the fluid
+    // resolves it): counted as the fragment's added mass, its kinetic
+    // energy enters the solid's books, as work of the fluid (without it
+    // the balance took +0.18 J when the first fragment of waterJet2D came
+    // loose). The velocities are kept: a sudden change of the fragment's
+    // speed (its momentum kept instead) is an impulse on the incompressible
+    // fluid, measured to blow the coupled run up within 0.6 us
+    double dKinetic = 0;
+    for (int n = 0; n < disc_->nNodes_; ++n)
+    {
+        const double before = addedMass_.empty() ? 0 : addedMass_[n];
+        const double after = m.empty() ? 0 : m[n];
+        if (before == after) continue;
+        for (int c = 0; c < dim_; ++c)
+        {
+            dKinetic += 0.5*(after - before)*v_[c][n]*v_[c][n];
+        }
+    }
+    energy_.externalWork += dKinetic;
+    energy_.kinetic += dKinetic;
     addedMass_ = m;
 }
 

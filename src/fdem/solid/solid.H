@@ -295,7 +295,9 @@ public:
         //- Added (virtual) mass per node [kg]: inertia of the fluid a
         //  body drags along, added to the mass in the velocity update and
         //  the kinetic energy (not to gravity). It stabilises the explicit
-        //  coupling of light detached fragments. Empty: none.
+        //  coupling of light detached fragments. Empty: none. The
+        //  velocities are kept; the kinetic energy of the added mass (the
+        //  water's, moving with the fragment) is booked as external work
         void setAddedMass(const std::vector<double>& m);
 
 
