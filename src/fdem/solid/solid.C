@@ -54,6 +54,7 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
 
     // Materials per cell group, found by name or tag string
     std::map<int, int> tagMaterial;
+    std::vector<std::array<double, 3>> initialVelocity;
     elementMaterial_.resize(d.nElements_);
     for (int e = 0; e < d.nElements_; ++e)
     {
@@ -82,6 +83,15 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
             (
                 stVenantKirchhoff::from(m->second, settings.flow.fluid, name)
             );
+            for (const double v : m->second.initialVelocity)
+            {
+                if (!std::isfinite(v))
+                {
+                    throw error(msg("material '", name, "' entry "
+                        "'initialVelocity' = ", v, ": allowed finite values"));
+                }
+            }
+            initialVelocity.push_back(m->second.initialVelocity);
             it = tagMaterial.insert({tag, int(materials_.size()) - 1}).first;
         }
         elementMaterial_[e] = it->second;
@@ -205,6 +215,14 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
         f_[c].assign(d.nNodes_, 0.0);
         fExt_[c].assign(d.nNodes_, 0.0);
         jointForce_[c].assign(size_t(d.nJoints_)*dim_, 0.0);
+    }
+    for (int e = 0; e < d.nElements_; ++e)
+    {
+        const auto& v0 = initialVelocity[elementMaterial_[e]];
+        for (int k = 0; k < nv; ++k)
+        {
+            for (int c = 0; c < dim_; ++c) v_[c][e*nv + k] = v0[c];
+        }
     }
 
     // Joints all intact; contact only if a model is selected

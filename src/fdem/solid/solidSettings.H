@@ -75,6 +75,10 @@ struct materialSettings
     //  the total stress; the effective stress is initialStress + alpha p0 I
     std::array<double, 6> initialStress{{0, 0, 0, 0, 0, 0}};
 
+    //- Initial velocity [m/s] of the group's nodes at the start (a
+    //  thrown fragment; not applied on a restart, which reads the state)
+    std::array<double, 3> initialVelocity{{0, 0, 0}};
+
     //- Pore-pressure model (src/fdem/poro): "none", "biotUndrained"
     //  (no flow) or "biotDrained" (Darcy flow of the pore water,
     //  src/fdem/flow)

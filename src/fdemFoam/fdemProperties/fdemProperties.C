@@ -137,6 +137,11 @@ fdem::materialSettings Foam::fdemProperties::readMaterial
         // OpenFOAM orders xx xy xz yy yz zz; the core xx yy zz xy yz xz
         m.initialStress = {{s0.xx(), s0.yy(), s0.zz(), s0.xy(), s0.yz(), s0.xz()}};
     }
+    if (dict.found("initialVelocity"))
+    {
+        const vector v0 = dict.get<vector>("initialVelocity");
+        m.initialVelocity = {{v0.x(), v0.y(), v0.z()}};
+    }
     m.poroModel = dict.getOrDefault<word>("poroModel", "none");
     m.poroCoeffs = readCoeffs(dict, m.poroModel);
     return m;

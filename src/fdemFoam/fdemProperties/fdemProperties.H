@@ -28,6 +28,7 @@ Usage
             damping         0;             // viscous damping mu [Pa s]
             massDamping     0;             // mass damping alpha [1/s]
             initialStress   (0 0 0 0 0 0); // in-situ (xx xy xz yy yz zz) [Pa]
+            initialVelocity (0 0 0);       // of the group's nodes at t = 0 [m/s]
             poroModel       none;          // none | biotUndrained | biotDrained
             biotUndrainedCoeffs
             {
@@ -119,6 +120,7 @@ Usage
         damping         | viscous damping mu [Pa s], >= 0      | no       | 0
         massDamping     | mass-proportional damping [1/s], >= 0 | no      | 0
         initialStress   | in-situ stress, symmTensor (xx xy xz yy yz zz) [Pa], tension positive | no | 0
+        initialVelocity | velocity of the group's nodes at the start [m/s] (a thrown fragment; a restart reads the state instead) | no | (0 0 0)
         poroModel       | pore pressure: none, biotUndrained or biotDrained (Darcy flow) | no | none
         biotUndrainedCoeffs | B (0 < B <= 1), nuU (nu < nuU < 0.5), p0 [Pa, compression positive], pMin [Pa] < p0 | with biotUndrained | nuU = nu/0.6, p0 = 0, pMin = -1e5
         biotDrainedCoeffs | permeability [m^2] >= 0; B and nuU as biotUndrained, or porosity (0..1) and Ks [Pa] (Biot-Gassmann); p0 [Pa]; forchheimer beta [1/m] >= 0 | with biotDrained | p0 = 0, forchheimer 0 (Darcy)
