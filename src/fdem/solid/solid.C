@@ -560,9 +560,15 @@ int fdem::solid::advance(const double deltaT, const double maxStep)
     }
     if (maxStep > stableTimeStep())
     {
+        // Say why when the contact lowered the step during the run (a
+        // user step checked against the intact body at the start)
+        const bool byContact = maxStep <= safetyFactor_*dtCritical_;
         throw error(msg("time step ", maxStep, " s is above the stable step ",
             stableTimeStep(), " s: allowed <= the stable step (or none: "
-            "automatic)"));
+            "automatic)", byContact ? msg("; the contact lowered it from ",
+            safetyFactor_*dtCritical_, " s (the intact body's) when the "
+            "first joints broke: with contact the step must be <= ",
+            stableTimeStep(), " s") : std::string()));
     }
     if (deltaT == 0) return 0;
     const double t0 = time_;
