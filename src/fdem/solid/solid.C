@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "solid.H"
+
 #include "discretisation.H"
 #include "boundaryConditions.H"
 #include "elasticJoint.H"
@@ -21,6 +22,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
@@ -611,6 +613,8 @@ std::array<double, 3> fdem::solid::computeForces()
     const discretisation& d = *disc_;
 
     // Elements: each writes (not adds) its own nodes, so no clearing pass
+    using clock = std::chrono::steady_clock;
+    const auto tElements = clock::now();
     const auto es = chunkedLoop<2>
     (
         d.nElements_,
@@ -646,6 +650,9 @@ std::array<double, 3> fdem::solid::computeForces()
             acc[1] += Pd;
         }
     );
+
+    const auto tJoints = clock::now();
+    times_.elements += std::chrono::duration<double>(tJoints - tElements).count();
 
     // Joints: pair forces, then gather per node
     double Wj = 0;
@@ -699,6 +706,8 @@ std::array<double, 3> fdem::solid::computeForces()
         if (r[2] > 0) recordBreaking<Dim>();
         jointGather<Dim>(d, jointForce_, f_);
     }
+    times_.joints +=
+        std::chrono::duration<double>(clock::now() - tJoints).count();
 
     return {{es[0], es[1], Wj}};
 }
@@ -712,17 +721,28 @@ void fdem::solid::stepDim(const double dt)
 
     // Forces at t_n on x_n (viscous part with the lagged v_{n-1/2}); the
     // water's pressures at x_n first (undrained since the last solve)
+    using clock = std::chrono::steady_clock;
+    const auto tStep = clock::now();
     if (flow_) flow_->update(x_);
+    const auto tForces = clock::now();
     const std::array<double, 3> w = computeForces<Dim>();
+    const auto tWater = clock::now();
     if (flow_) flow_->forces(x_, fWater_);
 
     // Contact forces (penalty energy, friction power) onto f_
+    const auto tContact = clock::now();
+    times_.water += std::chrono::duration<double>
+    (
+        (tForces - tStep) + (tContact - tWater)
+    ).count();
     std::array<double, 2> wc{{0, 0}};
     if (contact_)
     {
         if (jointStateChanged_) contact_->updateTopology(jointBroken_);
         jointStateChanged_ = false;
         wc = contact_->addForces(x_, v_, mass_, dt, f_);
+        times_.contact +=
+            std::chrono::duration<double>(clock::now() - tContact).count();
     }
     bcs.addSurfaceLoads(*disc_, time_, x_, f_);
 
@@ -834,12 +854,22 @@ void fdem::solid::stepDim(const double dt)
     // Implicit flow every 'interval' steps, on the new positions
     if (flow_)
     {
+        const auto tFlow = clock::now();
         flow_->step(x_, dt, [this]() { return jointDamages(); });
+        times_.water +=
+            std::chrono::duration<double>(clock::now() - tFlow).count();
     }
+    times_.total += std::chrono::duration<double>(clock::now() - tStep).count();
 }
 
 
 // * * * * * * * * * * * * * * * * Access  * * * * * * * * * * * * * * * * //
+
+double fdem::solid::contactSearchWall() const
+{
+    return contact_ ? contact_->searchWall() : 0;
+}
+
 
 int fdem::solid::nElements() const { return disc_->nElements_; }
 int fdem::solid::nNodes() const { return disc_->nNodes_; }

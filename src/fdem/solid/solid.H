@@ -69,6 +69,22 @@ class contact;
 class boundaryConditions;
 class poreFlow;
 
+//- Wall time [s] of the solid's steps by part, since the start of this
+//  run (the water's own in fdem::flowStatistics)
+struct partTimes
+{
+    //- Element forces, joint forces (with the gather), contact (with its
+    //  search), the water's per-step pressures, forces and solves
+    double elements = 0;
+    double joints = 0;
+    double contact = 0;
+    double water = 0;
+
+    //- All of the steps: the rest is boundary conditions and the update
+    double total = 0;
+};
+
+
 //- Energies [J] (per metre thickness in 2D)
 struct energies
 {
@@ -473,6 +489,11 @@ public:
         //- Energies at the last completed step
         const energies& energy() const { return energy_; }
 
+        //- Wall time of the steps by part (elements, joints, contact, the
+        //  water), since the start of this run; the contact's search
+        const partTimes& times() const { return times_; }
+        double contactSearchWall() const;
+
         //- Loads per boundary-condition group, in settings order
         std::vector<groupLoad> loads() const;
 
@@ -557,6 +578,9 @@ private:
         long nSteps_;
 
         energies energy_;
+
+        //- Wall time by part
+        partTimes times_;
 
         //- Joint broken flags, and whether they changed since contact
         //  last saw them

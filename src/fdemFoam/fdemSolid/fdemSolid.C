@@ -8,6 +8,7 @@
 #include "addToRunTimeSelectionTable.H"
 #include "timeControlFunctionObject.H"
 #include "stateArchive.H"
+#include "Tuple2.H"
 #include "OSspecific.H"
 
 #include <cstdio>
@@ -278,6 +279,7 @@ Foam::functionObjects::fdemSolid::fdemSolid
     solidWall_(0),
     mappingWall_(0),
     forcesWall_(0),
+    outputWall_(0),
     maxSpeed_(0),
     strong_(false),
     maxIterations_(1),
@@ -877,11 +879,13 @@ bool Foam::functionObjects::fdemSolid::execute()
             << endl;
     }
 
+    clockTime outputTimer;
     writeDatFiles();
     if (time_.writeTime())
     {
         writeSolidState();
     }
+    outputWall_ += outputTimer.timeIncrement();
     return true;
 }
 
@@ -1057,7 +1061,9 @@ void Foam::functionObjects::fdemSolid::readSolidState(const fileName& file)
 
 bool Foam::functionObjects::fdemSolid::write()
 {
+    clockTime timer;
     const fileName file = vtk_->write(*solid_, time_.value());
+    outputWall_ += timer.timeIncrement();
     if (log_)
     {
         Info<< type() << ' ' << name() << ": wrote " << file.name() << endl;
@@ -1117,8 +1123,69 @@ bool Foam::functionObjects::fdemSolid::end()
         }
         Info<< nl;
     }
+    reportCost();
     Info<< endl;
     return true;
+}
+
+
+void Foam::functionObjects::fdemSolid::reportCost() const
+{
+    // The solid's steps by part (fdem::partTimes), the coupling's, the
+    // output's; the rest of the run is the fluid's (and OpenFOAM's own)
+    const scalar wall = clock_.elapsedTime();
+    if (!(wall > 0))
+    {
+        return;
+    }
+    const fdem::partTimes& t = solid_->times();
+    const scalar search = solid_->contactSearchWall();
+    const scalar solidRest =
+        max(solidWall_ - t.elements - t.joints - t.contact - t.water, 0);
+    const scalar rest =
+        max(wall - solidWall_ - forcesWall_ - mappingWall_ - outputWall_, 0);
+    const List<Tuple2<word, scalar>> parts
+    ({
+        {"elements", t.elements},
+        {"joints", t.joints},
+        {"contact", t.contact},
+        {"contactSearch", search},
+        {"waterInTheRock", t.water},
+        {"solidUpdateAndBCs", solidRest},
+        {"fluidForces", forcesWall_},
+        {"mapping", mappingWall_},
+        {"output", outputWall_},
+        {"fluidAndTheRest", rest},
+        {"total", wall}
+    });
+    Info<< "    cost by part (% of the wall time):";
+    for (const auto& part : parts)
+    {
+        if (part.first() == "total") continue;
+        if (!coupling_ && (part.first() == "fluidForces" || part.first() == "mapping"))
+        {
+            continue;
+        }
+        Info<< ' ' << part.first() << ' ' << 100*part.second()/wall;
+    }
+    Info<< nl << "    (contactSearch is part of contact; with strong coupling"
+        << " the solid's parts count every pass)" << nl;
+    if (Pstream::master() && writeToFile())
+    {
+        autoPtr<OFstream> os =
+            const_cast<fdemSolid&>(*this).createFile("cost");
+        writeHeader(os(), "Wall time by part at the end of the run [s] and"
+            " its share of the run's [%] (contactSearch is part of contact)");
+        writeCommented(os(), "part");
+        writeTabbed(os(), "wall");
+        writeTabbed(os(), "share");
+        os() << endl;
+        for (const auto& part : parts)
+        {
+            os() << part.first() << tab << part.second() << tab
+                << 100*part.second()/wall << endl;
+        }
+    }
 }
 
 

@@ -207,6 +207,9 @@ class fdemSolid
         scalar mappingWall_;
         scalar forcesWall_;
 
+        //- Wall time spent writing the tables, the state and the VTK [s]
+        scalar outputWall_;
+
         //- Divergence guard: a node faster than this [m/s] stops the run
         scalar maxSpeed_;
 
@@ -251,6 +254,10 @@ class fdemSolid
 
         //- Write the headers of the .dat files
         void writeFileHeaders();
+
+        //- The cost by part at the end: printed and written to
+        //  postProcessing (cost.dat)
+        void reportCost() const;
 
         //- Warn when cracks can open past the crack flow's largest
         //  aperture and still be narrower than the fluid resolves

@@ -89,6 +89,12 @@ the damaged and broken joints by the cubic law; README.md):
   pressure solver's tolerance; measured 0.1 %; Dortmund's and basalt's
   sinks, 20-25 times smaller, are printed: the same absolute continuity
   error is 0.4-1.2 % of them).
+- payOnlyForWhatIsOn: fdemSolid's cost.dat (wall time by part): the dry
+  run's water share is 0 (no water object) and its contact share below
+  0.1 % (no joint broken: no active contact element); with the water on
+  its share is above 0;
+- restartSame, restartSameWater: the dry run and the run with the water
+  restarted at 105 us follow the one-go runs (below).
 """
 import os
 import re
@@ -307,6 +313,34 @@ def restart_same(label, case, water):
                  f"(tol 1e-4)")
     c.true(label, ok, text)
 
+
+
+
+# What each part cost (fdemSolid's cost.dat, written at the end): a scene
+# pays only for what it switches on. The dry run holds no water object
+# (its share exactly 0) and no joint broke by 120 us, so the contact,
+# without active elements, is skipped (below 0.1 % of the run); with
+# the water on, its share is measured (above 0)
+def cost(case):
+    path = os.path.join(run, case, 'postProcessing', 'fdemSolid', '0', 'cost.dat')
+    out = {}
+    for line in open(path):
+        if line.startswith('#') or not line.strip():
+            continue
+        name, wall, share = line.split()
+        out[name] = float(share)
+    return out
+
+
+dry, wet = cost('gildehaus'), cost('gildehausWater')
+c.true('payOnlyForWhatIsOn',
+       dry['waterInTheRock'] == 0 and dry['contact'] < 0.1
+       and wet['waterInTheRock'] > 0,
+       f"cost.dat shares [%]: dry water {dry['waterInTheRock']:.3g} (need 0), "
+       f"dry contact {dry['contact']:.3g} (need < 0.1, no joint broken), "
+       f"with the water {wet['waterInTheRock']:.3g} (need > 0); elements "
+       f"{dry['elements']:.3g}, joints {dry['joints']:.3g}, mapping "
+       f"{dry['mapping']:.3g}, fluid and the rest {dry['fluidAndTheRest']:.3g}")
 
 restart_same('restartSame', 'gildehaus', False)
 restart_same('restartSameWater', 'gildehausWater', True)

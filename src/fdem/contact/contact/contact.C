@@ -3,9 +3,11 @@
 \*---------------------------------------------------------------------------*/
 
 #include "contact.H"
+
 #include "error.H"
 
 #include <algorithm>
+#include <chrono>
 #include <numeric>
 
 namespace
@@ -340,8 +342,13 @@ std::array<double, 2> fdem::contact::addForces
     nTouching_ = 0;
     if (activeList_.empty()) return {{0, 0}};
 
+    const auto t0 = std::chrono::steady_clock::now();
     search_.update(x, activeList_);
     if (pairsDetection_ != search_.nDetections()) buildPairs();
+    searchWall_ += std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - t0
+    ).count();
     const int nP = int(pairs_.size());
     if (nP == 0) return {{0, 0}};
 

@@ -105,6 +105,9 @@ class contact
     //- Pairs touching at the last evaluation
     int nTouching_;
 
+    //- Wall time in the search (and the pair lists it rebuilds) [s]
+    double searchWall_ = 0;
+
     //- Detection count at which pairs_ was built
     long pairsDetection_;
 
@@ -203,6 +206,9 @@ public:
 
         //- Pairs that touched at the last addForces()
         int nTouching() const { return nTouching_; }
+
+        //- Wall time in the search since the start of this run [s]
+        double searchWall() const { return searchWall_; }
 
         //- Equivalent penalty for the stable time step [Pa]
         double maxPenalty() const { return model_->maxPenalty(dim_); }
