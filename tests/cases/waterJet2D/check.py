@@ -46,6 +46,8 @@ fail. Checked:
   VTK series has a frame there (measured: stops at 80.9 us);
 - badMaxSpeedRefused: maxSpeed -1 is refused (non-zero exit, a
   FatalIOError naming the entry, the value and what is allowed);
+- unknownFidelityRefused: ./Allrun -fidelity ultra stops before any run,
+  naming the levels the scene has (coarse standard fine);
 - misspeltPoreWaterRefused: a misspelt entry of poreWater (intervall)
   stops the run with a FatalIOError naming it and the nearest allowed.
 
@@ -180,6 +182,8 @@ ok = status != 0 and 'FOAM FATAL IO ERROR' in log and \
     "'maxSpeed' = -1" in log and 'allowed > 0' in log
 c.true('badMaxSpeedRefused', ok,
        f"exit status {status}; FatalIOError names entry, value, allowed: {ok}")
+c.refused('unknownFidelityRefused', os.path.join(run, 'badFidelity'), 'log.Allrun',
+          ("Unknown fidelity level 'ultra'", 'coarse standard fine'), banner='')
 c.refused('misspeltPoreWaterRefused', os.path.join(run, 'badPoreWater'), 'log.ibPimpleFoam',
           ("unknown entry 'intervall'", "did you mean 'interval'", 'poreWater'),
           'FOAM FATAL IO ERROR')
