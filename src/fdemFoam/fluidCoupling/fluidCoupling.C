@@ -623,7 +623,14 @@ void Foam::fluidCoupling::readState(fdem::stateReader& ar)
     };
     std::vector<label> owedCell;
     for (const auto& o : owed_) owedCell.push_back(o.first);
-    if (outside(linkCell_) || outside(sinkCells_) || outside(owedCell))
+    // (-1: a face's sample outside the fluid mesh)
+    std::vector<label> sampled;
+    for (const label c : sampleCell_) if (c != -1) sampled.push_back(c);
+    if
+    (
+        outside(linkCell_) || outside(sinkCells_) || outside(owedCell)
+     || outside(sampled)
+    )
     {
         throw fdem::error
         (
