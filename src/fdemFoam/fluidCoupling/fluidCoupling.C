@@ -8,6 +8,8 @@
 #include "immersedBodyForce.H"
 #include "poreFlow.H"
 
+#include <cmath>
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::fluidCoupling::fluidCoupling(const fvMesh& mesh, const dictionary& dict)
@@ -35,6 +37,25 @@ Foam::fluidCoupling::fluidCoupling(const fvMesh& mesh, const dictionary& dict)
     waterToRock_(0),
     waterTaken_(0)
 {
+    // The water's pressure on the rock: a back pressure that is a number,
+    // and a cavitation floor below it (a floor above it would push on the
+    // rock with more than the water around it ever does)
+    if (!std::isfinite(backPressure_))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'backPressure' = " << backPressure_ << " in "
+            << dict.name() << ": allowed a finite pressure [Pa]"
+            << exit(FatalIOError);
+    }
+    if (!std::isfinite(minPressure_) || minPressure_ > backPressure_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'minPressure' = " << minPressure_ << " in "
+            << dict.name() << ": allowed a finite pressure [Pa, gauge] at or"
+            << " below backPressure (" << backPressure_ << "): the lowest"
+            << " pressure the water can pull with before it cavitates"
+            << exit(FatalIOError);
+    }
     if (dict.found("rhoFluid"))
     {
         FatalIOErrorInFunction(dict)

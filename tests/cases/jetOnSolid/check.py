@@ -27,6 +27,10 @@ Checks:
   a misspelt entry of strongCouplingCoeffs (relaxtion), of fdemSolid
   (minPresure) or of immersedBodyProperties (penaltyFacter) stops the run
   with a FatalIOError naming it, the nearest allowed entry and the list;
+- badMinPressureRefused, badBackPressureRefused: a cavitation floor of
+  1 GPa (above the back pressure) stops the run with a FatalIOError
+  naming the entry, the value and what is allowed; a back pressure nan
+  with OpenFOAM's own (the file, the entry's line, "word 'nan'");
 - missingSolidStops: an fdemSolid that cannot be built (its properties
   file missing) stops ibPimpleFoam with a FatalError naming it;
 - restartRefused: a start from a write time (startFrom latestTime) whose
@@ -79,6 +83,12 @@ c.refused('misspeltCoeffRefused', os.path.join(run, 'misspeltCoeff'), 'log.ibPim
           'FOAM FATAL IO ERROR')
 c.refused('misspeltEntryRefused', os.path.join(run, 'misspeltEntry'), 'log.ibPimpleFoam',
           ("unknown entry 'minPresure'", "did you mean 'minPressure'", 'allowed:'),
+          'FOAM FATAL IO ERROR')
+c.refused('badMinPressureRefused', os.path.join(run, 'badMinPressure'), 'log.ibPimpleFoam',
+          ("entry 'minPressure' = ", 'at or below backPressure'),
+          'FOAM FATAL IO ERROR')
+c.refused('badBackPressureRefused', os.path.join(run, 'badBackPressure'), 'log.ibPimpleFoam',
+          ('backPressure', "expected scalar value", "word 'nan'"),
           'FOAM FATAL IO ERROR')
 c.refused('misspeltImmersedRefused', os.path.join(run, 'misspeltImmersed'),
           'log.ibPimpleFoam',
