@@ -731,10 +731,13 @@ void fdem::solid::stepDim(const double dt)
 
     // Contact forces (penalty energy, friction power) onto f_
     const auto tContact = clock::now();
-    times_.water += std::chrono::duration<double>
-    (
-        (tForces - tStep) + (tContact - tWater)
-    ).count();
+    if (flow_)
+    {
+        times_.water += std::chrono::duration<double>
+        (
+            (tForces - tStep) + (tContact - tWater)
+        ).count();
+    }
     std::array<double, 2> wc{{0, 0}};
     if (contact_)
     {
