@@ -29,6 +29,7 @@ thickness in 2D). Stress sign convention: tension positive; sigma1 is the
 largest (most tensile) principal stress.
 """
 import glob
+import math
 import os
 import re
 import sys
@@ -424,6 +425,22 @@ def energy_plot(path, case, title, threeD=False):
             '- external - water', transform=ax.transAxes, ha='right', fontsize=7)
     fig.tight_layout()
     _finish(fig, path)
+
+
+def brazilian_load(D, t=1.0, extra=None):
+    """The load curve of a Brazilian disc (platens top and bottom):
+    platen load P [kN/m] against the closure [um], the peak with the
+    indirect strength 2P/(pi D t); extra(P) adds lines to the peak's label"""
+    def peak(P, d):
+        text = (f'peak {P:.1f} kN/m at {d:.1f} um: '
+                f'2P/(pi D t) = {2e3*P/(math.pi*D*t)/1e6:.2f} MPa')
+        return text + (extra(P) if extra else '')
+    return dict(
+        x=lambda c: 1e6*(c['bottom_uy'] - c['top_uy']),
+        y=lambda c: -1e-3*c['top_Fy'],
+        xlabel='platen closure (bottom u_y - top u_y) [um]',
+        ylabel='platen load P [kN/m] (per metre of thickness)',
+        peak=peak)
 
 
 def load_plot(path, case, title, x, y, xlabel, ylabel, peak=None):

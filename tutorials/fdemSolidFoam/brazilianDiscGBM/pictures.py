@@ -15,7 +15,6 @@
 The drawing is etc/python/fdemPictures.py. A picture that cannot be made
 is listed with the reason; the script always exits 0.
 """
-import math
 import os
 import sys
 
@@ -32,11 +31,5 @@ except Exception as e:                                # noqa: BLE001
 
 case = sys.argv[1] if len(sys.argv) > 1 else '.'
 D, t = 10e-3, 1.0                  # disc diameter [m], thickness (2D: 1 m)
-load = dict(
-    x=lambda c: 1e6*(c['bottom_uy'] - c['top_uy']),
-    y=lambda c: -1e-3*c['top_Fy'],
-    xlabel='platen closure (bottom u_y - top u_y) [um]',
-    ylabel='platen load P [kN/m] (per metre of thickness)',
-    peak=lambda P, d: f'peak {P:.1f} kN/m at {d:.1f} um: '
-                      f'2P/(pi D t) = {2e3*P/(math.pi*D*t)/1e6:.2f} MPa')
+load = fdemPictures.brazilian_load(D, t)
 sys.exit(fdemPictures.main(fdemPictures.solidScene, case, load=load))

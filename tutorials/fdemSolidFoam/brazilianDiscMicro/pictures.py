@@ -38,14 +38,9 @@ except Exception as e:                                # noqa: BLE001
 case = sys.argv[1] if len(sys.argv) > 1 else '.'
 D, t = 10e-3, 1.0                  # disc diameter [m], thickness (2D: 1 m)
 tA, PA = 6.85e-3, 0.337            # sample A (Table 3): thickness [m], peak [kN]
-load = dict(
-    x=lambda c: 1e6*(c['bottom_uy'] - c['top_uy']),
-    y=lambda c: -1e-3*c['top_Fy'],
-    xlabel='platen closure (bottom u_y - top u_y) [um]',
-    ylabel='platen load P [kN/m] (per metre of thickness)',
-    peak=lambda P, d: f'peak {P:.1f} kN/m at {d:.1f} um: {2e3*P/(math.pi*D*t)/1e6:.2f} MPa\n'
-                      f'({P*tA:.3f} kN at t = 6.85 mm; sample A: {PA/tA:.1f} kN/m,\n'
-                      f'0.337 kN, 3.133 MPa)')
+load = fdemPictures.brazilian_load(
+    D, t, extra=lambda P: f'\n({P*tA:.3f} kN at t = 6.85 mm; sample A: '
+                          f'{PA/tA:.1f} kN/m,\n0.337 kN, 3.133 MPa)')
 
 
 def sampleA(path, case):
