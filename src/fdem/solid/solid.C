@@ -35,7 +35,8 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
     dtCritical_(0),
     safetyFactor_(settings.safetyFactor),
     time_(0),
-    nSteps_(0)
+    nSteps_(0),
+    rigidFragmentVolume_(settings.rigidFragmentVolume)
 {
     const discretisation& d = *disc_;
 
@@ -51,6 +52,11 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
             throw error(msg("entry 'gravity' component = ", g,
                 ": allowed finite values"));
         }
+    }
+    if (!(rigidFragmentVolume_ >= 0) || !std::isfinite(rigidFragmentVolume_))
+    {
+        throw error(msg("entry 'rigidFragmentVolume' = ", rigidFragmentVolume_,
+            ": allowed >= 0 (0: no rigid fragments)"));
     }
     if (dim_ == 2) gravity_[2] = 0;
 
@@ -723,6 +729,7 @@ void fdem::solid::stepDim(const double dt)
     // water's pressures at x_n first (undrained since the last solve)
     using clock = std::chrono::steady_clock;
     const auto tStep = clock::now();
+    if (rigidFragmentVolume_ > 0 && rigidStale_) updateRigidFragments();
     if (flow_) flow_->update(x_);
     const auto tForces = clock::now();
     const std::array<double, 3> w = computeForces<Dim>();
@@ -786,7 +793,19 @@ void fdem::solid::stepDim(const double dt)
         Preact += R*0.5*(vp + vm);
     }
 
-    // Leapfrog update of all nodes (parallel, per node)
+    // The rigid fragments' velocities before the update (energy books)
+    const std::vector<int>& rigidNodes = rigid_.nodes();
+    for (int c = 0; c < Dim; ++c)
+    {
+        rigidVm_[c].resize(rigidNodes.size());
+        for (size_t i = 0; i < rigidNodes.size(); ++i)
+        {
+            rigidVm_[c][i] = v_[c][rigidNodes[i]];
+        }
+    }
+
+    // Leapfrog update of all nodes (parallel, per node); the rigid
+    // fragments' nodes are moved by rigid_ below
     const signed char* owner = bcs.owner_.data();
     const bool water = bool(flow_);
     const auto ns = chunkedLoop<4>
@@ -825,10 +844,44 @@ void fdem::solid::stepDim(const double dt)
                     acc[3] += fw*vn;
                 }
                 v_[c][n] = vp;
-                x_[c][n] += dt*vp;
+                if (!rigid_.rigid(n)) x_[c][n] += dt*vp;
             }
         }
     );
+
+    // Rigid fragments: their momentum's rigid motion; the books of the
+    // loop above taken again with it, the removed vibration dissipated
+    std::array<double, 4> rigidBooks{{0, 0, 0, 0}};
+    double rigidRemoved = 0;
+    if (!rigidNodes.empty())
+    {
+        for (int c = 0; c < Dim; ++c)
+        {
+            rigidVp_[c].resize(rigidNodes.size());
+            for (size_t i = 0; i < rigidNodes.size(); ++i)
+            {
+                rigidVp_[c][i] = v_[c][rigidNodes[i]];
+            }
+        }
+        rigidRemoved = rigid_.project<Dim>(x_, v_, mass_, addedMass_, dt);
+        for (size_t i = 0; i < rigidNodes.size(); ++i)
+        {
+            const int n = rigidNodes[i];
+            const double m = mass_[n] + (addedMass_.empty() ? 0 : addedMass_[n]);
+            const double alpha = materials_[elementMaterial_[n/nv]].alpha;
+            for (int c = 0; c < Dim; ++c)
+            {
+                const double fe = mass_[n]*gravity_[c] + fExt_[c][n];
+                const double fw = water ? fWater_[c][n] : 0.0;
+                const double vnU = 0.5*(rigidVm_[c][i] + rigidVp_[c][i]);
+                const double vnP = 0.5*(rigidVm_[c][i] + v_[c][n]);
+                rigidBooks[0] += 0.5*m*(vnP*vnP - vnU*vnU);
+                rigidBooks[1] += fe*(vnP - vnU);
+                rigidBooks[2] += alpha*m*(vnP*vnP - vnU*vnU);
+                rigidBooks[3] += fw*(vnP - vnU);
+            }
+        }
+    }
 
     for (const auto& c : bcs.bc_)
     {
@@ -841,15 +894,15 @@ void fdem::solid::stepDim(const double dt)
         }
     }
 
-    energy_.kinetic = ns[0];
+    energy_.kinetic = ns[0] + rigidBooks[0];
     energy_.elasticElements = w[0];
     energy_.elasticJoints = w[2];
     energy_.contact = wc[0];
-    energy_.dissipated += dt*(w[1] + ns[2] + wc[1]);
-    energy_.dissipated += fractureStep_;
+    energy_.dissipated += dt*(w[1] + ns[2] + rigidBooks[2] + wc[1]);
+    energy_.dissipated += fractureStep_ + rigidRemoved;
     energy_.fracture += fractureStep_;
-    energy_.externalWork += dt*(ns[1] + Pload + Preact);
-    energy_.waterWork += dt*ns[3];
+    energy_.externalWork += dt*(ns[1] + rigidBooks[1] + Pload + Preact);
+    energy_.waterWork += dt*(ns[3] + rigidBooks[3]);
 
     time_ += dt;
     ++nSteps_;
@@ -1148,7 +1201,17 @@ void fdem::solid::setJointBroken(const int j, const bool broken)
     {
         jointBroken_[j] = broken;
         jointStateChanged_ = true;
+        rigidStale_ = true;
     }
+}
+
+
+void fdem::solid::updateRigidFragments()
+{
+    std::vector<char> constrained(disc_->nNodes_, 0);
+    for (const int k : bcs_->constrained_) constrained[k/3] = 1;
+    rigid_.build(fragments(), rigidFragmentVolume_, dim_ + 1, constrained);
+    rigidStale_ = false;
 }
 
 

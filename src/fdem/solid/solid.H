@@ -53,6 +53,7 @@ SourceFiles
 #include "conformingMesh.H"
 #include "stVenantKirchhoff.H"
 #include "fragmentFinder.H"
+#include "rigidFragments.H"
 #include "jointLaw.H"
 
 #include <array>
@@ -405,6 +406,10 @@ public:
         };
         fragmentMotion motion(const fragmentInfo& f) const;
 
+        //- Number of fragments moving as rigid bodies now
+        //  (solidSettings::rigidFragmentVolume)
+        int nRigidFragments() const { return rigid_.nBodies(); }
+
 
     // Fracture (cohesive joint law) and grain-based model
 
@@ -587,6 +592,16 @@ private:
         std::vector<char> jointBroken_;
         bool jointStateChanged_ = false;
 
+        //- Small detached fragments moved rigidly, the volume up to which
+        //  they are, and whether joints broke since they were found
+        rigidFragments rigid_;
+        double rigidFragmentVolume_;
+        bool rigidStale_ = true;
+
+        //- Velocities of the rigid nodes before and after the update
+        //  (for the energy books), in rigid_.nodes() order
+        std::array<std::vector<double>, 3> rigidVm_, rigidVp_;
+
         //- Contact (none: nullptr)
         std::unique_ptr<contact> contact_;
 
@@ -607,6 +622,9 @@ private:
         //  energy, viscous damping power, joint elastic energy
         template<int Dim> std::array<double, 3> computeForces();
         template<int Dim> void stepDim(double dt);
+
+        //- The rigid fragments of the current fragments (when joints broke)
+        void updateRigidFragments();
         template<int Dim> void elementStressDim(stressField& s) const;
         void estimateCriticalStep();
         template<int Dim> void recordBreaking();

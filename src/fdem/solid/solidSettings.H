@@ -224,6 +224,11 @@ struct solidSettings
     //- Time-step safety factor on the critical-step estimate, in (0, 1]
     double safetyFactor = 0.5;
 
+    //- Detached fragments of reference volume [m^3] (area [m^2] in 2D) up
+    //  to this move as rigid bodies (fdem::rigidFragments); 0: none, all
+    //  deformable. >= 0
+    double rigidFragmentVolume = 0;
+
     //- Contact model (src/fdem/contact): "none" (no contact, costs
     //  nothing) or a registered contactModel, e.g. "penalty"
     std::string contactModel = "none";

@@ -424,6 +424,10 @@ void Foam::fdemProperties::readSettings()
             << exit(FatalIOError);
     }
 
+    // Detached fragments up to this volume move rigidly (fdem::rigidFragments)
+    settings_.rigidFragmentVolume =
+        getAboveOrDefault(dict, "rigidFragmentVolume", 0, 0, false);
+
     deltaT_ = getAboveOrDefault(dict, "deltaT", -1, 0);
 
     const word format = dict.getOrDefault<word>("vtkFormat", "binary");

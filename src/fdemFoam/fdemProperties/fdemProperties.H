@@ -105,6 +105,7 @@ Usage
 
     gravity         (0 0 0);               // [m/s^2]
     safetyFactor    0.5;                   // on the critical time step
+    rigidFragmentVolume 0;                 // detached fragments up to this [m^3; m^2 in 2D] move rigidly
     deltaT          1e-9;                  // solid step [s] (default: automatic)
     vtkFormat       binary;                // binary | ascii
     \endverbatim
@@ -150,6 +151,7 @@ Usage
         cubicLawCoeffs  | residualAperture [m] > 0, maxAperture [m] > residualAperture | with cubicLaw | maxAperture 1e-4
         gravity         | gravity vector [m/s^2]               | no       | (0 0 0)
         safetyFactor    | time-step safety factor, in (0, 1]   | no       | 0.5
+        rigidFragmentVolume | detached fragments of up to this reference volume [m^3; m^2 per metre in 2D] move as rigid bodies with their added mass (fdem::rigidFragments); 0: none, >= 0 | no | 0
         deltaT          | solid time step [s]; above the stable step is refused | no | automatic
         vtkFormat       | binary or ascii                      | no       | binary
     \endtable
