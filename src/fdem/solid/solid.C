@@ -852,7 +852,6 @@ void fdem::solid::stepDim(const double dt)
     // Rigid fragments: their momentum's rigid motion; the books of the
     // loop above taken again with it, the removed vibration dissipated
     std::array<double, 4> rigidBooks{{0, 0, 0, 0}};
-    double rigidRemoved = 0;
     if (!rigidNodes.empty())
     {
         for (int c = 0; c < Dim; ++c)
@@ -863,7 +862,12 @@ void fdem::solid::stepDim(const double dt)
                 rigidVp_[c][i] = v_[c][rigidNodes[i]];
             }
         }
-        rigidRemoved = rigid_.project<Dim>(x_, v_, mass_, addedMass_, dt);
+        // The projection cancels the non-rigid part of the forces on the
+        // fragments (their elements' frozen strain, contacts): a
+        // constraint, without work (booked as dissipation, a pre-stressed
+        // fragment's frozen strain created 0.1 J/us in waterJet2D). Their
+        // vibration was dissipated when they became rigid
+        rigid_.project<Dim>(x_, v_, mass_, addedMass_, dt);
         for (size_t i = 0; i < rigidNodes.size(); ++i)
         {
             const int n = rigidNodes[i];
@@ -899,7 +903,7 @@ void fdem::solid::stepDim(const double dt)
     energy_.elasticJoints = w[2];
     energy_.contact = wc[0];
     energy_.dissipated += dt*(w[1] + ns[2] + rigidBooks[2] + wc[1]);
-    energy_.dissipated += fractureStep_ + rigidRemoved;
+    energy_.dissipated += fractureStep_;
     energy_.fracture += fractureStep_;
     energy_.externalWork += dt*(ns[1] + rigidBooks[1] + Pload + Preact);
     energy_.waterWork += dt*(ns[3] + rigidBooks[3]);
@@ -1212,6 +1216,15 @@ void fdem::solid::updateRigidFragments()
     for (const int k : bcs_->constrained_) constrained[k/3] = 1;
     rigid_.build(fragments(), rigidFragmentVolume_, dim_ + 1, constrained);
     rigidStale_ = false;
+
+    // Their velocities made rigid now (momentum kept), the vibration's
+    // kinetic energy dissipated
+    const double removed =
+        dim_ == 2
+      ? rigid_.project<2>(x_, v_, mass_, addedMass_, 0)
+      : rigid_.project<3>(x_, v_, mass_, addedMass_, 0);
+    energy_.dissipated += removed;
+    energy_.kinetic -= removed;
 }
 
 

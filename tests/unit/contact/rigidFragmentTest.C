@@ -22,6 +22,11 @@ Description
     - Under gravity (0, -10) m/s^2 a rigid fragment's centre velocity is
       V0 + g t (rel. 1e-10, round-off of 1000 steps) and it does not
       turn (|w| < 1e-9 rad/s).
+    - Pre-stressed (1 MPa), the rigid fragment's frozen strain does no
+      work: the balance stays within 1e-4 of the kinetic energy over 2000
+      steps (booking the forces the projection cancels as dissipation
+      drifted it) and the fragment keeps its velocity (1e-10 m/s, the
+      round-off of 2000 steps).
     - rigidFragmentVolume < 0 is refused naming the entry.
 
 \*---------------------------------------------------------------------------*/
@@ -205,6 +210,49 @@ TEST(rigidFragments, fallsUnderGravityWithoutTurning)
         b.L/b.I);
     EXPECT_NEAR(vy, expected, 1e-10*std::abs(expected));
     EXPECT_LT(std::abs(b.L/b.I), 1e-9);
+}
+
+
+TEST(rigidFragments, preStressedFragmentKeepsItsEnergy)
+{
+    // Both squares pre-stressed (1 MPa tension in x, the lower one's bottom
+    // fixed): the upper, rigid, keeps its frozen strain and its energy;
+    // the balance (the lower one vibrating) stays within 1e-4 of the
+    // kinetic energy over 2000 steps (the deformable run's drift printed
+    // beside it), and the upper square moves at its start velocity (no
+    // work on it)
+    double drift[2] = {0, 0};
+    for (const double volume : {1.5, 0.0})
+    {
+        fdem::solidSettings set = rigidSettings(volume);
+        set.materials["solid"].initialStress = {{1e6, 0, 0, 0, 0, 0}};
+        fdem::solid s(twoSquares(), set);
+        for (int i = 0; i < s.nNodes(); ++i)
+        {
+            if (s.Y0()[i] > 1.5) s.vx()[i] = 1;
+        }
+        const double dt = s.stableTimeStep();
+        s.step(dt);
+        s.step(dt);
+        const double E2 = s.energy().balance();
+        for (int k = 2; k < 2000; ++k) s.step(dt);
+        const bodySums b = sums(s);
+        drift[volume > 0 ? 0 : 1] = s.energy().balance() - E2;
+        std::printf("  pre-stressed, rigidFragmentVolume %g: balance %.6g J "
+            "after 2 steps, %.6g J after 2000 (kinetic %.6g J, dissipated "
+            "%.3g J); upper square's velocity (%.15g %.3g) m/s\n", volume, E2,
+            s.energy().balance(), s.energy().kinetic, s.energy().dissipated,
+            b.px/b.M, b.py/b.M);
+        if (volume > 0)
+        {
+            EXPECT_EQ(s.nRigidFragments(), 1);
+            EXPECT_LT(std::abs(drift[0]), 1e-4*s.energy().kinetic);
+            EXPECT_NEAR(b.px/b.M, 1, 1e-10);
+            EXPECT_NEAR(b.py/b.M, 0, 1e-10);
+        }
+    }
+    std::printf("  balance drift: rigid %.3g J, all deformable %.3g J\n",
+        drift[0], drift[1]);
 }
 
 

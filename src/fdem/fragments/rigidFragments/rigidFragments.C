@@ -161,7 +161,7 @@ double fdem::rigidFragments::project
             for (int d = 0; d < Dim; ++d)
             {
                 v[d][n] = vNew[d];
-                x[d][n] = xNew[d];
+                if (dt > 0) x[d][n] = xNew[d];
             }
         }
     }

@@ -13,7 +13,11 @@ Description
     the fragment keeps its shape and its elements cannot be crushed or
     turned inside out by the fluid's pressure. The part of the motion the
     projection removes (the fragment's own vibration) is its kinetic
-    energy in the mass norm, booked as dissipated.
+    energy in the mass norm, booked as dissipated by fdem::solid when the
+    fragment becomes rigid (its velocities projected then, dt = 0);
+    afterwards the projection of each step cancels the
+    non-rigid part of the forces on it (a frozen pre-strain, contacts),
+    which the constraint does without work.
 
     Why: a loosened piece of a few elements under the jet's water is
     resolved by few fluid cells; its elements' vibration at the fluid's
@@ -88,9 +92,9 @@ public:
     //- Replace the velocities v (v_{n+1/2} of the unconstrained update)
     //  of every body's nodes by its rigid motion, and move them from x_n
     //  (x, not yet advanced) by dt exactly: x_{n+1} = c + dt V + R(dt w)
-    //  (x_n - c). The mass of node n: mass[n] + addedMass[n] (addedMass
-    //  empty: none). Returns the kinetic energy removed,
-    //  1/2 sum m |v - v_rigid|^2 >= 0
+    //  (x_n - c); dt = 0: the velocities only. The mass of node n:
+    //  mass[n] + addedMass[n] (addedMass empty: none). Returns the kinetic
+    //  energy removed, 1/2 sum m |v - v_rigid|^2 >= 0
     template<int Dim>
     double project
     (
