@@ -729,12 +729,31 @@ void fdem::solid::stepDim(const double dt)
     // water's pressures at x_n first (undrained since the last solve)
     using clock = std::chrono::steady_clock;
     const auto tStep = clock::now();
-    if (rigidFragmentVolume_ > 0 && rigidStale_) updateRigidFragments();
+    if (fragmentsStale_ && (rigidFragmentVolume_ > 0 || flow_))
+    {
+        updateFragmentModels();
+    }
     if (flow_) flow_->update(x_);
     const auto tForces = clock::now();
     const std::array<double, 3> w = computeForces<Dim>();
     const auto tWater = clock::now();
-    if (flow_) flow_->forces(x_, fWater_);
+    if (flow_)
+    {
+        flow_->forces(x_, fWater_);
+        // A fragment that has left the rock is in the water (its pores
+        // drain to it within microseconds): the rock's pore and crack
+        // water, whose flow-mesh points it still shares, no longer
+        // pushes it; the fluid's pressure on its faces does
+        left_.update(x_);
+        if (left_.nLeft() > 0)
+        {
+            for (int n = 0; n < disc_->nNodes_; ++n)
+            {
+                if (!left_.left(n)) continue;
+                for (int c = 0; c < Dim; ++c) fWater_[c][n] = 0;
+            }
+        }
+    }
 
     // Contact forces (penalty energy, friction power) onto f_
     const auto tContact = clock::now();
@@ -1205,17 +1224,20 @@ void fdem::solid::setJointBroken(const int j, const bool broken)
     {
         jointBroken_[j] = broken;
         jointStateChanged_ = true;
-        rigidStale_ = true;
+        fragmentsStale_ = true;
     }
 }
 
 
-void fdem::solid::updateRigidFragments()
+void fdem::solid::updateFragmentModels()
 {
+    const fragmentInfo f = fragments();
+    fragmentsStale_ = false;
+    if (flow_) left_.build(f, disc_->V0_, disc_->X0_, dim_);
+    if (!(rigidFragmentVolume_ > 0)) return;
     std::vector<char> constrained(disc_->nNodes_, 0);
     for (const int k : bcs_->constrained_) constrained[k/3] = 1;
-    rigid_.build(fragments(), rigidFragmentVolume_, dim_ + 1, constrained);
-    rigidStale_ = false;
+    rigid_.build(f, rigidFragmentVolume_, dim_ + 1, constrained);
 
     // Their velocities made rigid now (momentum kept), the vibration's
     // kinetic energy dissipated

@@ -54,6 +54,7 @@ SourceFiles
 #include "stVenantKirchhoff.H"
 #include "fragmentFinder.H"
 #include "rigidFragments.H"
+#include "leftFragments.H"
 #include "jointLaw.H"
 
 #include <array>
@@ -410,6 +411,11 @@ public:
         //  (solidSettings::rigidFragmentVolume)
         int nRigidFragments() const { return rigid_.nBodies(); }
 
+        //- Number of detached fragments that have left the rock (moved
+        //  more than their size; fdem::leftFragments): with the water in
+        //  the rock, its pore and crack water no longer pushes them
+        int nLeftFragments() const { return left_.nLeft(); }
+
 
     // Fracture (cohesive joint law) and grain-based model
 
@@ -596,7 +602,11 @@ private:
         //  they are, and whether joints broke since they were found
         rigidFragments rigid_;
         double rigidFragmentVolume_;
-        bool rigidStale_ = true;
+        bool fragmentsStale_ = true;
+
+        //- The fragments that have left the rock (with the water in the
+        //  rock: its water no longer pushes them)
+        leftFragments left_;
 
         //- Velocities of the rigid nodes before and after the update
         //  (for the energy books), in rigid_.nodes() order
@@ -623,8 +633,9 @@ private:
         template<int Dim> std::array<double, 3> computeForces();
         template<int Dim> void stepDim(double dt);
 
-        //- The rigid fragments of the current fragments (when joints broke)
-        void updateRigidFragments();
+        //- The rigid and the left fragments of the current fragments (when
+        //  joints broke)
+        void updateFragmentModels();
         template<int Dim> void elementStressDim(stressField& s) const;
         void estimateCriticalStep();
         template<int Dim> void recordBreaking();
