@@ -514,6 +514,14 @@ void Foam::fluidCoupling::mapInflow(fdem::solid& solid)
     linkCoeff_.clear();
     linkConst_.clear();
     const scalar dt = mesh_.time().deltaTValue();
+    // The most water an explicit source may give a cell in a step, per
+    // cell volume: a tenth of its water
+    const scalarField& alpha =
+        mesh_.lookupObject<volScalarField>("alphaSolid").primitiveField();
+    auto mostPerStep = [&](const label c)
+    {
+        return 0.1*max(1 - alpha[c], scalar(0));
+    };
     for (size_t f = 0; f < advancedCell_.size(); ++f)
     {
         const label c = advancedCell_[f];
@@ -528,20 +536,23 @@ void Foam::fluidCoupling::mapInflow(fdem::solid& solid)
             const scalar pRock = flow->pointPressure(i);
             const scalar steady = dt*flow->conductionFlux(i)/nFaces[i];
             // Linear in the cell's pressure, except where the water
-            // cavitates and the rock takes it: the rock is held at the
-            // floor there (its mouth pressure is clipped), so the link
-            // takes that, explicitly. Water the rock gives to a cavitating
-            // cell stays implicit: the cavity fills and its pressure
-            // rises (explicit at the floor, a crack's water at 40 MPa
-            // poured 136 cell volumes into one cell in a step, and the
-            // fluid's pressure went to 1.6e11 Pa: waterJet2D at 233 us)
+            // cavitates: the rock is held at the floor there (its mouth
+            // pressure is clipped), so the link takes that, explicitly;
+            // water the rock gives to such a cell at most a tenth of the
+            // cell's water a step (the rest owed: explicit and unbounded,
+            // a crack's water at 40 MPa poured 136 cell volumes into one
+            // cell in a step and the fluid's pressure went to 1.6e11 Pa,
+            // waterJet2D at 233 us)
             const bool cavitating =
-                rhoFluid_*p[c] + backPressure_ < minPressure_
-             && steady + A*(minPressure_ - pRock) >= 0;
+                rhoFluid_*p[c] + backPressure_ < minPressure_;
             const scalar coeffA = cavitating ? 0 : A;
-            const scalar constV =
+            scalar constV =
                 steady
               + (cavitating ? A*(minPressure_ - pRock) : A*(backPressure_ - pRock));
+            if (cavitating)
+            {
+                constV = max(constV, -mostPerStep(c)*V[c]/depth/dim);
+            }
             linkCell_.push_back(c);
             linkCoeff_.push_back(coeffA);
             linkConst_.push_back(constV);
@@ -551,17 +562,15 @@ void Foam::fluidCoupling::mapInflow(fdem::solid& solid)
         }
     }
 
-    // A quarter of each debt paid in the next step, but no more than a
-    // tenth of the cell's water: an explicit source the incompressible
-    // fluid must push out of the cell at once (a pocket of open water in
-    // the rock given three cell volumes in a step went to 1e11 Pa:
-    // waterJet2D at 233.8 us); debts paid to round-off forgotten
-    const scalarField& alpha =
-        mesh_.lookupObject<volScalarField>("alphaSolid").primitiveField();
+    // A quarter of each debt paid in the next step, but no more than
+    // mostPerStep: an explicit source the incompressible fluid must push
+    // out of the cell at once (a pocket of open water in the rock given
+    // three cell volumes in a step went to 1e11 Pa: waterJet2D at 233.8
+    // us); debts paid to round-off forgotten
     for (auto it = owed_.begin(); it != owed_.end(); )
     {
         const label c = it->first;
-        const scalar most = 0.1*max(1 - alpha[c], scalar(0));
+        const scalar most = mostPerStep(c);
         const scalar pay = max(min(0.25*it->second, most), -most);
         s0[c] += pay;
         sinkCells_.push_back(c);
