@@ -745,14 +745,7 @@ void fdem::solid::stepDim(const double dt)
         // water, whose flow-mesh points it still shares, no longer
         // pushes it; the fluid's pressure on its faces does
         left_.update(x_);
-        if (left_.nLeft() > 0)
-        {
-            for (int n = 0; n < disc_->nNodes_; ++n)
-            {
-                if (!left_.left(n)) continue;
-                for (int c = 0; c < Dim; ++c) fWater_[c][n] = 0;
-            }
-        }
+        left_.zero(fWater_);
     }
 
     // Contact forces (penalty energy, friction power) onto f_

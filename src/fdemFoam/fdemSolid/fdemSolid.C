@@ -184,13 +184,10 @@ Foam::functionObjects::fdemSolid::erodedVolume() const
     {
         return v;
     }
-    bool anyAnchored = false;
-    for (const char a : f.anchored) anyAnchored |= bool(a);
     const fdem::solid::fragmentMotion m = solid_->motion(f);
     for (int i = 0; i < f.nFragments; ++i)
     {
-        const bool detached = anyAnchored ? !f.anchored[i] : i != f.largest;
-        if (!detached || !(m.displacement[i] > m.size[i])) continue;
+        if (!f.detached[i] || !(m.displacement[i] > m.size[i])) continue;
         v[0] += f.volume[i];
         if (coupling_ && !coupling_->inFluidDomain(m.centroid[i], solid_->dim()))
         {

@@ -267,15 +267,13 @@ void Foam::fluidCoupling::updateAddedMass
 {
     const int nv = solid.dim() + 1;
     const int nE = solid.nElements();
-    bool anyAnchored = false;
-    for (const char a : frag.anchored) anyAnchored |= bool(a);
-
     std::vector<double> added;
     for (int e = 0; e < nE; ++e)
     {
-        const int f = frag.elementFragment[e];
-        const bool detached = anyAnchored ? !frag.anchored[f] : f != frag.largest;
-        if (!detached || addedMassCoeff_ <= 0) continue;
+        if (!frag.detached[frag.elementFragment[e]] || addedMassCoeff_ <= 0)
+        {
+            continue;
+        }
         if (added.empty()) added.assign(solid.nNodes(), 0);
         const double m = addedMassCoeff_*rhoFluid_*solid.elementVolume()[e]/nv;
         for (int k = 0; k < nv; ++k) added[e*nv + k] = m;

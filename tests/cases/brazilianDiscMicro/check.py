@@ -52,22 +52,15 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'lib'))
-from foamCase import checks                               # noqa: E402
+from foamCase import checks, dat_rows                     # noqa: E402
 
 D, R = 10e-3, 5e-3
 
 
 def loads(case):
-    names, rows = None, []
-    for line in open(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*/loads.dat'))[0]):
-        if line.startswith('#'):
-            p = line[1:].split()
-            if p and p[0] == 'Time':
-                names = p
-        elif line.strip():
-            rows.append([float(v) for v in line.split()])
-    a = np.array(rows)
-    return a[:, 0], -a[:, names.index('top_Fy')]
+    rows = dat_rows(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*/loads.dat'))[0])
+    return (np.array([r['Time'] for r in rows]),
+            -np.array([r['top_Fy'] for r in rows]))
 
 
 def cracks(case):

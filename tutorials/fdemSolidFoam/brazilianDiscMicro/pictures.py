@@ -104,12 +104,12 @@ def sampleA(path, case):
     fp._finish(fig, path)
 
 
-try:
-    made = fdemPictures.solidScene(case, load=load)
+def scene():
+    fdemPictures.solidScene(case, load=load)
     pics = fdemPictures.Pictures(case)
     pics.make('sampleA', 'the crack pattern over the grains and the load curve '
               'against sample A', sampleA, case)
     pics.report()
-except Exception as e:                                # noqa: BLE001
-    print(f'pictures: not made: {type(e).__name__}: {e}')
-sys.exit(0)
+
+
+sys.exit(fdemPictures.main(scene))

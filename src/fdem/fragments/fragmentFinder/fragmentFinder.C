@@ -122,6 +122,11 @@ fdem::fragmentInfo fdem::fragmentFinder::find
     fi.detachedVolume = anyAnchored
         ? fi.totalVolume - anchoredVolume
         : (fi.largest < 0 ? 0 : fi.totalVolume - fi.volume[fi.largest]);
+    fi.detached.resize(fi.nFragments);
+    for (int f = 0; f < fi.nFragments; ++f)
+    {
+        fi.detached[f] = anyAnchored ? !fi.anchored[f] : f != fi.largest;
+    }
     return fi;
 }
 

@@ -56,6 +56,11 @@ struct fragmentInfo
     //- Whether each fragment holds an anchored element
     std::vector<char> anchored;
 
+    //- Whether each fragment is detached: not anchored when any is,
+    //  otherwise not the largest (the one rule of detachedVolume, for
+    //  every user of the fragments)
+    std::vector<char> detached;
+
     //- The largest fragment
     int largest = -1;
 

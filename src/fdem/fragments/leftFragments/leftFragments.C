@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -26,18 +27,15 @@ void fdem::leftFragments::build
     volume_.clear();
     size_.clear();
     centroid0_.clear();
-    nodeLeft_.clear();
+    hasLeft_.clear();
     nLeft_ = 0;
     if (f.nFragments < 2) return;
 
-    bool anyAnchored = false;
-    for (const char a : f.anchored) anyAnchored |= bool(a);
     std::vector<int> body(f.nFragments, -1);
     int nB = 0;
     for (int i = 0; i < f.nFragments; ++i)
     {
-        const bool detached = anyAnchored ? !f.anchored[i] : i != f.largest;
-        if (detached) body[i] = nB++;
+        if (f.detached[i]) body[i] = nB++;
     }
     if (nB == 0) return;
 
@@ -83,8 +81,8 @@ void fdem::leftFragments::build
 void fdem::leftFragments::update(const std::array<std::vector<double>, 3>& x)
 {
     const int nB = int(start_.size()) - 1;
-    if (nB <= 0) return;
-    int nLeft = 0;
+    hasLeft_.assign(nB > 0 ? nB : 0, 0);
+    nLeft_ = 0;
     for (int b = 0; b < nB; ++b)
     {
         // The volume-weighted centroid, as fdem::solid::motion's
@@ -106,19 +104,24 @@ void fdem::leftFragments::update(const std::array<std::vector<double>, 3>& x)
             const double dd = c[d]/volume_[b] - centroid0_[b][d];
             d2 += dd*dd;
         }
-        const bool hasLeft = std::sqrt(d2) > size_[b];
-        nLeft += hasLeft;
-        if (hasLeft && nodeLeft_.empty()) nodeLeft_.assign(x[0].size(), 0);
-        if (!nodeLeft_.empty())
+        hasLeft_[b] = std::sqrt(d2) > size_[b];
+        nLeft_ += hasLeft_[b];
+    }
+}
+
+
+void fdem::leftFragments::zero(std::array<std::vector<double>, 3>& f) const
+{
+    for (size_t b = 0; b < hasLeft_.size(); ++b)
+    {
+        if (!hasLeft_[b]) continue;
+        for (int i = start_[b]; i < start_[b + 1]; ++i)
         {
-            for (int i = start_[b]; i < start_[b + 1]; ++i)
+            for (int k = 0; k < nv_; ++k)
             {
-                for (int k = 0; k < nv_; ++k)
-                {
-                    nodeLeft_[size_t(elements_[i])*nv_ + k] = hasLeft;
-                }
+                const size_t n = size_t(elements_[i])*nv_ + k;
+                for (int d = 0; d < dim_; ++d) f[d][n] = 0;
             }
         }
     }
-    nLeft_ = nLeft;
 }

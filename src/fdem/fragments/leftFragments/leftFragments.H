@@ -25,7 +25,7 @@ Usage
     fdem::leftFragments l;
     l.build(fragments, V0, X0, nodesPerElement, dim);   // when joints break
     l.update(x);          // each step
-    if (l.left(node)) ...
+    l.zero(fWater);       // no water force on the fragments that left
     \endcode
 
 SourceFiles
@@ -37,7 +37,6 @@ SourceFiles
 #define fdem_leftFragments_H
 
 #include <array>
-#include <cstddef>
 #include <vector>
 
 namespace fdem
@@ -61,8 +60,8 @@ class leftFragments
     std::vector<double> volume_, size_;
     std::vector<std::array<double, 3>> centroid0_;
 
-    //- Whether each node's fragment has left (empty: none has)
-    std::vector<char> nodeLeft_;
+    //- Whether each has left, and how many have
+    std::vector<char> hasLeft_;
     int nLeft_ = 0;
 
 public:
@@ -83,11 +82,9 @@ public:
     //- Number of fragments that have left
     int nLeft() const { return nLeft_; }
 
-    //- Whether node n's fragment has left
-    bool left(const int n) const
-    {
-        return !nodeLeft_.empty() && nodeLeft_[std::size_t(n)];
-    }
+    //- Set the nodal forces f of the fragments that have left to zero
+    //  (a pass over their nodes alone)
+    void zero(std::array<std::vector<double>, 3>& f) const;
 };
 
 } // End namespace fdem

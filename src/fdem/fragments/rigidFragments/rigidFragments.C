@@ -24,9 +24,6 @@ void fdem::rigidFragments::build
     nodeBody_.clear();
     if (!(maxVolume > 0) || f.nFragments < 2) return;
 
-    bool anyAnchored = false;
-    for (const char a : f.anchored) anyAnchored |= bool(a);
-
     // Candidate fragments: detached and small enough
     std::vector<int> body(f.nFragments, -1);
     std::vector<char> refused(f.nFragments, 0);
@@ -43,8 +40,7 @@ void fdem::rigidFragments::build
     int nB = 0;
     for (int i = 0; i < f.nFragments; ++i)
     {
-        const bool detached = anyAnchored ? !f.anchored[i] : i != f.largest;
-        if (detached && !refused[i] && f.volume[i] <= maxVolume)
+        if (f.detached[i] && !refused[i] && f.volume[i] <= maxVolume)
         {
             body[i] = nB++;
         }
