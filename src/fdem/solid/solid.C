@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
 
@@ -32,6 +33,7 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
     dim_(mesh.dim),
     disc_(new discretisation(mesh)),
     gravity_(settings.gravity),
+    gravityOf_(settings.gravityOf),
     dtCritical_(0),
     safetyFactor_(settings.safetyFactor),
     time_(0),
@@ -59,6 +61,7 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
             ": allowed >= 0 (0: no rigid fragments)"));
     }
     if (dim_ == 2) gravity_[2] = 0;
+    updateGravity(0);
 
     // Materials per cell group, found by name or tag string
     std::map<int, int> tagMaterial;
@@ -290,6 +293,34 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
         }
     }
 
+    // Quasi-static: static states of load levels; the water's flow and
+    // rigid fragments have time scales of their own
+    relax_ = dynamicRelaxation(settings.quasiStatic);
+    if (relax_.on())
+    {
+        const quasiStaticSettings& q = settings.quasiStatic;
+        if (!(q.tolerance > 0 && q.tolerance < 1))
+        {
+            throw error(msg("quasiStatic entry 'tolerance' = ", q.tolerance,
+                ": allowed 0 < tolerance < 1 (out-of-balance force over the"
+                " reactions and loads)"));
+        }
+        if (q.maxIterations < 1)
+        {
+            throw error(msg("quasiStatic entry 'maxIterations' = ",
+                q.maxIterations, ": allowed >= 1"));
+        }
+        if (flow_ || rigidFragmentVolume_ > 0)
+        {
+            throw error(msg("quasiStatic: allowed without pore-water flow "
+                "(poroModel biotDrained, crackFlow) and without "
+                "rigidFragmentVolume: their time is physical, a quasi-static "
+                "run's time only orders the load levels"));
+        }
+        for (auto& c : relax_.previousForce()) c.assign(d.nNodes_, 0.0);
+        relax_.reaction().assign(bcs_->constrained_.size(), 0.0);
+    }
+
     estimateCriticalStep();
 }
 
@@ -385,6 +416,11 @@ void fdem::solid::transferState(Archive& ar)
     {
         ar.section("poreWater");
         flow_->transferState(ar);
+    }
+    if (relax_.on())
+    {
+        ar.section("quasiStatic");
+        relax_.transferState(ar);
     }
     ar.section("end");
 }
@@ -579,6 +615,11 @@ int fdem::solid::advance(const double deltaT, const double maxStep)
             stableTimeStep(), " s") : std::string()));
     }
     if (deltaT == 0) return 0;
+    if (relax_.on())
+    {
+        return dim_ == 2
+          ? advanceQuasiStatic<2>(deltaT) : advanceQuasiStatic<3>(deltaT);
+    }
     const double t0 = time_;
 
     // Equal steps over what is left; once contact becomes active (the
@@ -719,7 +760,188 @@ std::array<double, 3> fdem::solid::computeForces()
 }
 
 
+void fdem::solid::updateGravity(const double t)
+{
+    if (!gravityOf_) return;
+    gravity_ = gravityOf_(t);
+    if (dim_ == 2) gravity_[2] = 0;
+    for (const double g : gravity_)
+    {
+        if (!std::isfinite(g))
+        {
+            throw error(msg("entry 'gravity' component = ", g, " at time ",
+                t, " s: allowed finite values"));
+        }
+    }
+}
+
+
+std::array<std::vector<double>, 3> fdem::solid::appliedLoads(const double t)
+{
+    std::array<std::vector<double>, 3> f;
+    for (auto& c : f) c.assign(disc_->nNodes_, 0.0);
+    bcs_->addSurfaceLoads(*disc_, t, x_, f);
+    updateGravity(t);
+    for (int c = 0; c < dim_; ++c)
+    {
+        for (int n = 0; n < disc_->nNodes_; ++n)
+        {
+            f[c][n] += mass_[n]*gravity_[c] + fExt_[c][n];
+        }
+    }
+    return f;
+}
+
+
 template<int Dim>
+int fdem::solid::advanceQuasiStatic(const double deltaT)
+{
+    // The constraints move to the level's positions at once; the loads
+    // are the level's (evaluated at the new time)
+    boundaryConditions& bcs = *bcs_;
+
+    // The loads (surface, gravity, external) at the level's start, and at
+    // its end before it moves: their change
+    const double tEnd = time_ + deltaT;
+    std::array<std::vector<double>, 3> loadStart = appliedLoads(time_);
+    std::array<std::vector<double>, 3> loadChange = appliedLoads(tEnd);
+    for (int c = 0; c < Dim; ++c)
+    {
+        for (int n = 0; n < disc_->nNodes_; ++n)
+        {
+            loadChange[c][n] -= loadStart[c][n];
+        }
+    }
+    // Before the first level there were no loads (as there were no
+    // reactions): its loads grow from nothing over it
+    const bool first = !(relax_.levelDeltaT() > 0);
+    if (first)
+    {
+        for (auto& c : loadStart) std::fill(c.begin(), c.end(), 0.0);
+    }
+
+    // The constraints' motion over the level: the prescribed velocity's
+    // integral, by midpoints of 64 parts (a ramp's or a table's kink
+    // inside the level costs (deltaT/64)^2)
+    constexpr int nParts = 64;
+    std::vector<std::array<double, 3>> moved(bcs.bc_.size(), {{0, 0, 0}});
+    for (int m = 0; m < nParts; ++m)
+    {
+        bcs.setVelocityTime(time_ + (m + 0.5)*deltaT/nParts);
+        for (size_t i = 0; i < moved.size(); ++i)
+        {
+            for (int c = 0; c < 3; ++c)
+            {
+                moved[i][c] += deltaT/nParts*bcs.velocity(int(i), c);
+            }
+        }
+    }
+    const size_t nC = bcs.constrained_.size();
+    std::vector<double> jump(nC);
+    for (size_t q = 0; q < nC; ++q)
+    {
+        const int k = bcs.constrained_[q];
+        jump[q] = moved[bcs.owner_[k]][k%3];
+    }
+
+    // The free nodes start from the last level's increment times this
+    // level's step projected on the last one's: the constraints' motion
+    // where they move, else the loads' change
+    std::array<std::vector<double>, 3> xStart = x_;
+    std::array<std::vector<double>, 3>& xLevel = relax_.levelPositions();
+    std::vector<double>& lastJump = relax_.levelJump();
+    std::array<std::vector<double>, 3>& lastChange = relax_.levelLoadChange();
+    if (!first)
+    {
+        double a = 0, b = 0;
+        for (size_t q = 0; q < nC; ++q)
+        {
+            a += jump[q]*lastJump[q];
+            b += lastJump[q]*lastJump[q];
+        }
+        if (!(b > 0))
+        {
+            for (int c = 0; c < Dim; ++c)
+            {
+                for (int n = 0; n < disc_->nNodes_; ++n)
+                {
+                    a += loadChange[c][n]*lastChange[c][n];
+                    b += lastChange[c][n]*lastChange[c][n];
+                }
+            }
+        }
+        const double s = b > 0 ? a/b : 0.0;
+        for (int c = 0; s != 0 && c < Dim; ++c)
+        {
+            for (int n = 0; n < disc_->nNodes_; ++n)
+            {
+                if (bcs.owner_[size_t(n)*3 + c] < 0)
+                {
+                    x_[c][n] += s*(x_[c][n] - xLevel[c][n]);
+                }
+            }
+        }
+    }
+    for (size_t q = 0; q < nC; ++q)
+    {
+        const int k = bcs.constrained_[q];
+        const int n = k/3, c = k%3;
+        x_[c][n] += jump[q];
+        v_[c][n] = 0;
+    }
+    time_ += deltaT;
+    relax_.newLevel();
+    const std::vector<double> reactionBefore = relax_.reaction();
+    const double dt = stableTimeStep();
+    const long maxIterations = relax_.settings().maxIterations;
+    long it = 0;
+    bool isStatic = false;
+    while (!isStatic)
+    {
+        if (it == maxIterations)
+        {
+            throw error(msg("quasiStatic: the load level of time ", time_,
+                " s is not static after maxIterations = ", maxIterations,
+                " relaxation steps: out-of-balance force ",
+                relax_.residual(), " N against a reference of ",
+                relax_.reference(), " N (tolerance ",
+                relax_.settings().tolerance, "); allowed: more "
+                "maxIterations, smaller load levels (deltaT), or a dynamic "
+                "run where the body has no static state (a crack running, "
+                "fragments flying)"));
+        }
+        stepDim<Dim, true>(dt);
+        ++it;
+        isStatic = relax_.update(relaxSums_);
+    }
+
+    // The loads' and the constraints' work along the static path: the
+    // trapezoid of the forces before and after (exact where the response
+    // is linear)
+    const std::array<std::vector<double>, 3> loadEnd = appliedLoads(time_);
+    for (int c = 0; c < Dim; ++c)
+    {
+        for (int n = 0; n < disc_->nNodes_; ++n)
+        {
+            energy_.externalWork += 0.5*(loadStart[c][n] + loadEnd[c][n])
+               *(x_[c][n] - xStart[c][n]);
+        }
+    }
+    const std::vector<double>& reactionAfter = relax_.reaction();
+    for (size_t q = 0; q < nC; ++q)
+    {
+        energy_.externalWork +=
+            0.5*(reactionBefore[q] + reactionAfter[q])*jump[q];
+    }
+    xLevel = std::move(xStart);
+    relax_.levelDeltaT() = deltaT;
+    lastJump = std::move(jump);
+    lastChange = std::move(loadChange);
+    return int(std::min<long>(it, std::numeric_limits<int>::max()));
+}
+
+
+template<int Dim, bool Relax>
 void fdem::solid::stepDim(const double dt)
 {
     constexpr int nv = Dim + 1;
@@ -734,6 +956,7 @@ void fdem::solid::stepDim(const double dt)
         updateFragmentModels();
     }
     if (flow_) flow_->update(x_);
+    updateGravity(time_);
     const auto tForces = clock::now();
     const std::array<double, 3> w = computeForces<Dim>();
     const auto tWater = clock::now();
@@ -792,17 +1015,27 @@ void fdem::solid::stepDim(const double dt)
         }
     }
     double Preact = 0;
-    for (const int k : bcs.constrained_)
+    double reactions2 = 0;
+    if (!Relax) bcs.setVelocityTime(tHalf);
+    std::vector<double>& relaxReaction = relax_.reaction();
+    for (size_t q = 0; q < bcs.constrained_.size(); ++q)
     {
+        const int k = bcs.constrained_[q];
         const int n = k/3, c = k%3;
         const int i = bcs.owner_[k];
-        const double vp = bcs.velocity(i, c, tHalf);
+        // Relaxing, the constraints hold the level's positions
+        const double vp = Relax ? 0.0 : bcs.velocity(i, c);
         const double vm = v_[c][n];
         const double fT = f_[c][n] + mass_[n]*gravity_[c] + fExt_[c][n]
           + (flow_ ? fWater_[c][n] : 0.0);
         const double R = mass_[n]*(vp - vm)/dt - fT;
         bcs.bc_[i].force[c] += R;
         Preact += R*0.5*(vp + vm);
+        if (Relax)
+        {
+            reactions2 += R*R;
+            relaxReaction[q] = R;
+        }
     }
 
     // The rigid fragments' velocities before the update (energy books)
@@ -818,16 +1051,22 @@ void fdem::solid::stepDim(const double dt)
 
     // Leapfrog update of all nodes (parallel, per node); the rigid
     // fragments' nodes are moved by rigid_ below
+    // Relaxing, also the sums of fdem::dynamicRelaxation: |f|^2, dx.(-df),
+    // dx.M dx of the free components and |applied|^2
     const signed char* owner = bcs.owner_.data();
     const bool water = bool(flow_);
-    const auto ns = chunkedLoop<4>
+    constexpr int nSums = Relax ? 8 : 4;
+    const double relaxDamping = Relax ? relax_.damping() : 0.0;
+    std::array<std::vector<double>, 3>& fPrev = relax_.previousForce();
+    const auto ns = chunkedLoop<nSums>
     (
         disc_->nNodes_,
-        [&](const int n, std::array<double, 4>& acc)
+        [&](const int n, std::array<double, nSums>& acc)
         {
             const double mBody = mass_[n];
             const double m = mBody + (addedMass_.empty() ? 0 : addedMass_[n]);
-            const double alpha = materials_[elementMaterial_[n/nv]].alpha;
+            const double alpha =
+                materials_[elementMaterial_[n/nv]].alpha + relaxDamping;
             for (int c = 0; c < Dim; ++c)
             {
                 const double fe = mBody*gravity_[c] + fExt_[c][n];
@@ -837,10 +1076,17 @@ void fdem::solid::stepDim(const double dt)
                 const int i = owner[size_t(n)*3 + c];
                 if (i < 0)
                 {
-                    vp = centralDifference::velocity
-                    (
-                        vm, f_[c][n] + fe + fw, m, alpha, dt
-                    );
+                    const double fT = f_[c][n] + fe + fw;
+                    if constexpr (Relax)
+                    {
+                        const double dx = dt*vm;
+                        acc[4] += fT*fT;
+                        acc[5] -= dx*(fT - fPrev[c][n]);
+                        acc[6] += m*dx*dx;
+                        acc[7] += fe*fe;
+                        fPrev[c][n] = fT;
+                    }
+                    vp = centralDifference::velocity(vm, fT, m, alpha, dt);
                     const double vn = 0.5*(vm + vp);
                     acc[2] += alpha*m*vn*vn;
                     acc[0] += 0.5*m*vn*vn;
@@ -849,7 +1095,7 @@ void fdem::solid::stepDim(const double dt)
                 }
                 else
                 {
-                    vp = bcs.velocity(i, c, tHalf);
+                    vp = Relax ? 0.0 : bcs.velocity(i, c);
                     const double vn = 0.5*(vm + vp);
                     acc[0] += 0.5*m*vn*vn;
                     acc[1] += fe*vn;
@@ -899,6 +1145,7 @@ void fdem::solid::stepDim(const double dt)
         }
     }
 
+    double loads2 = 0;
     for (const auto& c : bcs.bc_)
     {
         for (size_t q = 0; q < c.loadNode.size(); ++q)
@@ -906,21 +1153,42 @@ void fdem::solid::stepDim(const double dt)
             for (int k = 0; k < Dim; ++k)
             {
                 Pload += 0.5*c.loadForce[k][q]*v_[k][c.loadNode[q]];
+                if (Relax) loads2 += c.loadForce[k][q]*c.loadForce[k][q];
             }
         }
+    }
+    if constexpr (Relax)
+    {
+        relaxSums_.residual2 = ns[4];
+        relaxSums_.work = ns[5];
+        relaxSums_.inertia = ns[6];
+        relaxSums_.reference2 = reactions2 + ns[7] + loads2;
     }
 
     energy_.kinetic = ns[0] + rigidBooks[0];
     energy_.elasticElements = w[0];
     energy_.elasticJoints = w[2];
     energy_.contact = wc[0];
-    energy_.dissipated += dt*(w[1] + ns[2] + rigidBooks[2] + wc[1]);
     energy_.dissipated += fractureStep_;
     energy_.fracture += fractureStep_;
-    energy_.externalWork += dt*(ns[1] + rigidBooks[1] + Pload + Preact);
+    if constexpr (Relax)
+    {
+        // The relaxation's damping (and the viscous one: no strain rate on
+        // a static path) takes out what the level's jump put in beyond
+        // the static state: the algorithm's, in no book; the loads' and
+        // the constraints' work is booked along the static path
+        // (advanceQuasiStatic)
+        energy_.dissipated += dt*wc[1];
+    }
+    else
+    {
+        energy_.dissipated += dt*(w[1] + ns[2] + rigidBooks[2] + wc[1]);
+        energy_.externalWork += dt*(ns[1] + rigidBooks[1] + Pload + Preact);
+    }
     energy_.waterWork += dt*(ns[3] + rigidBooks[3]);
 
-    time_ += dt;
+    // Relaxing, the time is the load level's
+    if (!Relax) time_ += dt;
     ++nSteps_;
 
     // Implicit flow every 'interval' steps, on the new positions

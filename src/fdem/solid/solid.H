@@ -58,6 +58,7 @@ SourceFiles
 #include "jointLaw.H"
 
 #include <array>
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -260,6 +261,9 @@ public:
 
         //- Current time [s]
         double time() const { return time_; }
+
+        //- The quasi-static mode (its residual after the last level)
+        const dynamicRelaxation& relaxation() const { return relax_; }
 
         //- Number of steps taken
         long nSteps() const { return nSteps_; }
@@ -578,6 +582,12 @@ private:
         //- Gravity
         std::array<double, 3> gravity_;
 
+        //- Gravity that varies in time (empty: gravity_ stays)
+        std::function<std::array<double, 3>(double)> gravityOf_;
+
+        //- gravity_ at time t from gravityOf_ (checked finite)
+        void updateGravity(double t);
+
         //- Critical step estimate (without the safety factor): without
         //  and with active contact; and the factor
         double dtCritical_;
@@ -615,6 +625,10 @@ private:
         //- Contact (none: nullptr)
         std::unique_ptr<contact> contact_;
 
+        //- Quasi-static mode (off: dynamic)
+        dynamicRelaxation relax_;
+        dynamicRelaxation::sums relaxSums_;
+
         //- Pore-water flow (none: nullptr), and the water's nodal forces
         std::unique_ptr<poreFlow> flow_;
         std::array<std::vector<double>, 3> fWater_;
@@ -631,7 +645,17 @@ private:
         //- Internal forces into f_ (overwritten); returns element elastic
         //  energy, viscous damping power, joint elastic energy
         template<int Dim> std::array<double, 3> computeForces();
-        template<int Dim> void stepDim(double dt);
+        //- One step; Relax: a dynamic-relaxation step (constraints held,
+        //  time not advanced, adaptive damping; relax_'s sums)
+        template<int Dim, bool Relax = false> void stepDim(double dt);
+
+        //- The applied loads per node at time t on the current positions:
+        //  surface loads, gravity, external forces
+        std::array<std::vector<double>, 3> appliedLoads(double t);
+
+        //- advance() in the quasi-static mode: the load level of
+        //  time() + deltaT, relaxed; returns the relaxation steps
+        template<int Dim> int advanceQuasiStatic(double deltaT);
 
         //- The rigid and the left fragments of the current fragments (when
         //  joints broke)

@@ -40,8 +40,10 @@ Usage
 #define fdem_solidSettings_H
 
 #include "modelCoeffs.H"
+#include "dynamicRelaxation.H"
 
 #include <array>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -152,6 +154,11 @@ struct boundaryConditionSettings
     //- Linear ramp time [s] of a velocity, traction or pressure; 0: none
     double rampTime = 0;
 
+    //- A value that varies in time (the OpenFOAM side: a Function1): the
+    //  value at time t [s], in place of value (times the ramp); empty:
+    //  value. Called from one thread
+    std::function<std::array<double, 3>(double)> valueOf;
+
     //- Pore pressure imposed on the group's points [Pa] (drained
     //  boundary of the pore-water flow, src/fdem/flow); without it the
     //  group is impermeable
@@ -221,6 +228,10 @@ struct solidSettings
     //- Gravity [m/s^2]
     std::array<double, 3> gravity{{0, 0, 0}};
 
+    //- Gravity that varies in time (a Function1 on the OpenFOAM side):
+    //  the gravity at time t [s], in place of gravity; empty: gravity
+    std::function<std::array<double, 3>(double)> gravityOf;
+
     //- Time-step safety factor on the critical-step estimate, in (0, 1]
     double safetyFactor = 0.5;
 
@@ -239,6 +250,10 @@ struct solidSettings
     //- Pore-water flow (matrix and cracks); off unless a material is
     //  biotDrained or a crack flow model is selected
     flowSettings flow;
+
+    //- Quasi-static mode: each advance is a load level relaxed to its
+    //  static state (fdem::dynamicRelaxation); off: dynamic
+    quasiStaticSettings quasiStatic;
 };
 
 } // End namespace fdem

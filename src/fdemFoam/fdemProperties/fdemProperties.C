@@ -9,6 +9,42 @@
 #include <vector>
 #include "gmshReader.H"
 #include "ioError.H"
+#include "Function1.H"
+#include "Constant.H"
+
+#include <memory>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+    std::array<double, 3> toArray(const Foam::scalar s) { return {{s, 0, 0}}; }
+    std::array<double, 3> toArray(const Foam::vector& v)
+    {
+        return {{v.x(), v.y(), v.z()}};
+    }
+
+    //- Entry key of dict as an OpenFOAM Function1 of time (constant,
+    //  table, ramps, square, ...): a constant one sets value and returns
+    //  no function (the core's fast path), any other returns the function
+    template<class Type>
+    std::function<std::array<double, 3>(double)> readFunctionOfTime
+    (
+        const Foam::word& key,
+        const Foam::dictionary& dict,
+        std::array<double, 3>& value
+    )
+    {
+        using namespace Foam;
+        std::shared_ptr<Function1<Type>> f(Function1<Type>::New(key, dict).ptr());
+        if (isA<Function1Types::Constant<Type>>(*f))
+        {
+            value = toArray(f->value(0));
+            return {};
+        }
+        return [f](const double t) { return toArray(f->value(t)); };
+    }
+}
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -230,13 +266,12 @@ Foam::fdemProperties::readBoundaryCondition(const dictionary& dict)
         case fdem::bcType::velocity:
         case fdem::bcType::traction:
         {
-            const vector v = dict.get<vector>("value");
-            bc.value = {{v.x(), v.y(), v.z()}};
+            bc.valueOf = readFunctionOfTime<vector>("value", dict, bc.value);
             break;
         }
         case fdem::bcType::pressure:
         {
-            bc.value = {{dict.get<scalar>("value"), 0, 0}};
+            bc.valueOf = readFunctionOfTime<scalar>("value", dict, bc.value);
             break;
         }
         default:
@@ -412,8 +447,38 @@ void Foam::fdemProperties::readSettings()
         );
     }
 
-    const vector g = dict.getOrDefault<vector>("gravity", Zero);
-    settings_.gravity = {{g.x(), g.y(), g.z()}};
+    if (dict.found("gravity"))
+    {
+        settings_.gravityOf =
+            readFunctionOfTime<vector>("gravity", dict, settings_.gravity);
+    }
+
+    // Quasi-static: each time step a load level relaxed to its static state
+    if (dict.found("quasiStatic"))
+    {
+        const dictionary& q = dict.subDict("quasiStatic");
+        checkEntries(q, {"enabled", "tolerance", "maxIterations"});
+        fdem::quasiStaticSettings& s = settings_.quasiStatic;
+        s.on = q.getOrDefault<Switch>("enabled", true);
+        s.tolerance = getAboveOrDefault(q, "tolerance", s.tolerance, 0);
+        if (s.tolerance >= 1)
+        {
+            FatalIOErrorInFunction(q)
+                << "entry 'tolerance' = " << s.tolerance << " in " << q.name()
+                << ": allowed 0 < tolerance < 1 (the out-of-balance force"
+                << " over the reactions and loads at a static state)"
+                << exit(FatalIOError);
+        }
+        const label maxIt = q.getOrDefault<label>("maxIterations", 1000000);
+        if (maxIt < 1)
+        {
+            FatalIOErrorInFunction(q)
+                << "entry 'maxIterations' = " << maxIt << " in " << q.name()
+                << ": allowed an integer >= 1 (relaxation steps per load"
+                << " level)" << exit(FatalIOError);
+        }
+        s.maxIterations = maxIt;
+    }
 
     settings_.safetyFactor = getAboveOrDefault(dict, "safetyFactor", 0.5, 0);
     if (settings_.safetyFactor > 1)

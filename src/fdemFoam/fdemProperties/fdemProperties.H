@@ -83,9 +83,12 @@ Usage
     {
         bottom  { type fixed; }
         top     { type velocity; value (0 -0.1 0); components (y); rampTime 1e-5; }
+        // a value may be any Function1 of time: a platen that stops, holds
+        jaw     { type velocity; components (y);
+                  value table ((0 (0 -0.1 0)) (1e-4 (0 -0.1 0)) (1.0001e-4 (0 0 0)) (1 (0 0 0))); }
         side    { type pressure; value 5e6; }
         face    { type traction; value (0 1e6 0); }
-        probe   { type monitor; }
+        probe   { type monitor; }                 // a facet group or a Physical Point
     }
 
     poreWater                              // pore and crack water (optional)
@@ -103,7 +106,13 @@ Usage
         }
     }
 
-    gravity         (0 0 0);               // [m/s^2]
+    gravity         (0 0 0);               // [m/s^2]; or a Function1 of time
+    quasiStatic                            // static states (optional)
+    {
+        enabled         yes;               // each time step a load level
+        tolerance       1e-4;              // out-of-balance / reference force
+        maxIterations   1000000;           // relaxation steps per level
+    }
     safetyFactor    0.5;                   // on the critical time step
     rigidFragmentVolume 0;                 // detached fragments up to this [m^3; m^2 in 2D] move rigidly
     deltaT          1e-9;                  // solid step [s] (default: automatic)
@@ -135,9 +144,9 @@ Usage
         contact         | contact model and its Coeffs         | no       | none
         model (contact) | none or penalty                      | no       | none
         penaltyCoeffs   | kc [Pa], friction, kt, stickFactor, buffer [m] | with penalty |
-        boundaryConditions | dictionary of facet groups        | no       | none
+        boundaryConditions | dictionary of facet groups, or gmsh Physical Points (fixed, velocity, monitor: a probe, a pinned point; the point must be a mesh vertex: Point{..} In Surface{..}) | no | none
         type            | fixed, velocity, traction, pressure, monitor | yes |
-        value           | vector [m/s or Pa]; scalar [Pa] for pressure | for velocity, traction, pressure |
+        value           | vector [m/s or Pa]; scalar [Pa] for pressure; either a Function1 of time (constant, table, ramps, square, ...; times the rampTime ramp) | for velocity, traction, pressure |
         components      | list of x, y, z acted on (fixed, velocity) | no | (x y z)
         rampTime        | linear ramp of the value [s], >= 0   | no       | 0
         porePressure    | pore pressure on the group's points [Pa] (a drained boundary of the flow) | no | impermeable
@@ -149,7 +158,11 @@ Usage
         interval        | solid steps between implicit flow solves, >= 1 | no | 10
         crackFlow       | crack flow law: none or cubicLaw     | no       | none
         cubicLawCoeffs  | residualAperture [m] > 0, maxAperture [m] > residualAperture | with cubicLaw | maxAperture 1e-4
-        gravity         | gravity vector [m/s^2]               | no       | (0 0 0)
+        gravity         | gravity vector [m/s^2], or a Function1 of time | no  | (0 0 0)
+        quasiStatic     | each time step a load level relaxed to its static state (dynamic relaxation, adaptive damping: fdem::dynamicRelaxation); solid-only runs, no pore-water flow or rigid fragments | no | off
+        enabled (quasiStatic) | switch                         | no       | yes
+        tolerance (quasiStatic) | static when the out-of-balance force is below this times the reactions and loads, in (0, 1) | no | 1e-4
+        maxIterations (quasiStatic) | relaxation steps per level, >= 1 (more: the run stops, results written) | no | 1000000
         safetyFactor    | time-step safety factor, in (0, 1]   | no       | 0.5
         rigidFragmentVolume | detached fragments of up to this reference volume [m^3; m^2 per metre in 2D] move as rigid bodies with their added mass (fdem::rigidFragments); 0: none, >= 0 | no | 0
         deltaT          | solid time step [s]; above the stable step is refused | no | automatic

@@ -493,6 +493,15 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
       : nullptr;
     if (fluidMesh)
     {
+        if (properties_->settings().quasiStatic.on)
+        {
+            FatalIOErrorInFunction(*properties_)
+                << "entry 'quasiStatic' in " << properties_->objectPath()
+                << ": a quasi-static solid under a fluid that flows in time"
+                << " (" << time_.controlDict().name() << " runs a coupled"
+                << " solver); allowed: quasiStatic in solid-only runs"
+                << " (fdemSolidFoam), or 'enabled no'" << exit(FatalIOError);
+        }
         coupling_.reset(new fluidCoupling(*fluidMesh, dict));
     }
     if (startTime_ != 0)

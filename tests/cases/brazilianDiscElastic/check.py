@@ -1,11 +1,44 @@
 """Elastic Brazilian disc through fdemSolidFoam (2D plane strain, D = 10 mm,
-Gildehaus E = 19.5 GPa, coarse mesh h = 0.5 mm, platens at 0.1 m/s).
+Gildehaus E = 19.5 GPa, elastic joints), static answers from the
+quasi-static mode (dynamic relaxation, tolerance 1e-4).
 
 Checks:
-- centre stress sigma_xx against Hondros' 2P/(pi D t) (t = 1 m), P from the
-  platen reaction in loads.dat: 5 % (the issue's tolerance);
-- the two platen reactions balance (quasi-static): 5 % of P;
-- energy balance in energy.dat: |balance| <= 1 % of the external work;
+- hondrosDiameter_<h>: Hondros' problem itself (a radial pressure on both
+  arcs of +-5 deg, the disc held by nothing), meshes h = 0.5 and 0.25 mm:
+  sigma_xx and sigma_yy along the whole loaded diameter, in 10 bins of
+  the elements whose centroid lies within |x| < 0.5 mm, against the exact
+  field averaged over the same elements (7-point rule per element,
+  etc/python/brazilian.py). Errors in units of s0 = 2P/(pi D t), P the
+  arcs' vertical resultant: central bins (|y| < 0.4 R) <= 0.04 (h 0.5 mm,
+  measured 0.028) and <= 0.015 (h 0.25 mm, measured 0.0093); every bin,
+  relative to max(|exact|, s0) (sigma_yy reaches -12 s0 near the arcs):
+  <= 0.12 and <= 0.05 (measured 0.102, 0.041);
+- hondrosConverges: both measures fall by a third or more from the coarse
+  to the fine mesh (the element's constant stress: first order);
+  (The platens of the tutorial are not Hondros' load: a rigid jaw loads
+  the arc's edges most; its centre sigma_xx is 0.95-0.96 s0 against
+  Hondros' 0.97-0.98, a pair of edge loads giving 0.973: so no check of
+  the platen run against Hondros. The former check of the centre mean
+  against the point-load value passed by two errors cancelling: that
+  mean of the exact field is 0.951 of the point value, and the dynamic
+  instant it was taken at oscillated +-20 %.)
+- reactionBalance: the two platen reactions of the static platen run
+  balance to 1e-3 of P (dynamic runs: only on average);
+- energyBalance: |balance| <= 0.1 % of the external work (the static
+  path's work: trapezoid of the reactions and loads per level);
+- holdFunction1: platen velocities as a Function1 table, 0.1 m/s for 10
+  us and then 0: the platens stand at -1 um from 10 us on (1e-12 m) and
+  the reaction holds (1e-3 relative);
+- monitorPoint: a monitor on a gmsh Physical Point at the centre (embedded
+  in the hold run's mesh): it stays within 1 % of the platen
+  displacement (symmetric load, an unsymmetric mesh: measured 0.16 %;
+  a point other than the centre moves up to the platens' 1 um); pointLoadRefused: a pressure on that
+  point is refused (it needs facets);
+- quasiStaticRestart: the static run restarted at 15 us gives the one-go
+  run's loads at 30 us (1e-9 relative);
+- badToleranceRefused, notStaticStops: quasiStatic tolerance 2 is refused
+  naming the entry; maxIterations 10 stops the run naming the level, the
+  residual and what to do, with the results up to it written;
 - the VTK series lists every write;
 - E = -1 is refused: non-zero exit, message naming the file, entry, value;
 - a solid deltaT of twice the stable step is refused likewise;
@@ -22,36 +55,95 @@ import glob
 import math
 import os
 import re
-import subprocess
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', '..', 'lib'))
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, '..', '..', 'lib'))
+sys.path.insert(0, os.path.join(here, '..', '..', '..', 'etc', 'python'))
 from foamCase import checks, dat_rows
+import brazilian
 
 run = sys.argv[1]
 case = os.path.join(run, 'disc')
 c = checks('brazilianDiscElastic')
 D = 10e-3
-
-out = subprocess.run(['/usr/bin/python3', os.path.join(case, 'summary.py'), case],
-                     capture_output=True, text=True)
-text = out.stdout
-m = re.search(r'centre sigma_xx\s+([-0-9.e+]+) MPa .* = ([-0-9.e+]+) MPa; ratio', text)
-if not m:
-    c.true('centreStress', False, 'summary.py printed no centre stress: ' + text + out.stderr)
-else:
-    c.close('centreStress', float(m.group(1)), float(m.group(2)), 0.05, unit=' MPa')
+R = D / 2
+alpha = math.radians(5)
 
 
-loads = dat_rows(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*/loads.dat'))[0])[-1]
-P = -loads['top_Fy']
-c.true('reactionBalance', abs(loads['top_Fy'] + loads['bottom_Fy']) <= 0.05 * P,
-       f'top {loads["top_Fy"]:.5g} N/m, bottom {loads["bottom_Fy"]:.5g} N/m '
-       f'(|sum| <= 5 % of {P:.5g})')
+def table(case, name):
+    return dat_rows(glob.glob(os.path.join(case, f'postProcessing/fdemSolid/*/{name}.dat'))[0])
 
-energy = dat_rows(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*/energy.dat'))[0])[-1]
-c.true('energyBalance', abs(energy['balance']) <= 0.01 * abs(energy['external']),
+
+def last_vtu(case):
+    return max(glob.glob(os.path.join(case, 'VTK', 'fdemSolid', '*.vtu')),
+               key=lambda f: int(f.rsplit('_', 1)[1].split('.')[0]))
+
+
+errors = {}
+for h, tolCentre, tolAll in (('5e-4', 0.04, 0.12), ('2.5e-4', 0.015, 0.05)):
+    hc = os.path.join(run, 'hondros' + h)
+    ld = table(hc, 'loads')[-1]
+    P = 0.5 * (ld['bottom_Fy'] - ld['top_Fy'])
+    s0 = 2 * P / (math.pi * D)
+    rows = brazilian.diameter_profile(last_vtu(hc), P, R, alpha, strip=5e-4)
+    centre = max(max(abs(r['fdem_xx'] - r['exact_xx']), abs(r['fdem_yy'] - r['exact_yy'])) / s0
+                 for r in rows if abs(r['y']) < 0.4 * R)
+    whole = max(max(abs(r['fdem_xx'] - r['exact_xx']) / max(abs(r['exact_xx']), s0),
+                    abs(r['fdem_yy'] - r['exact_yy']) / max(abs(r['exact_yy']), s0))
+                for r in rows)
+    errors[h] = (centre, whole)
+    prof = ' '.join(f'{r["y"]/R:+.1f}:{r["fdem_xx"]/s0:.3f}/{r["exact_xx"]/s0:.3f}' for r in rows)
+    c.true(f'hondrosDiameter_{h}', centre <= tolCentre and whole <= tolAll and len(rows) == 10,
+           f'{len(rows)} bins; central |error| {centre:.4f} s0 (tol {tolCentre}), every bin '
+           f'{whole:.4f} of max(|exact|, s0) (tol {tolAll}); s0 = {s0/1e6:.4g} MPa; '
+           f'y/R: sigma_xx/s0 FDEM/exact {prof}')
+(cc, wc), (cf, wf) = errors['5e-4'], errors['2.5e-4']
+c.true('hondrosConverges', cf <= cc / 1.5 and wf <= wc / 1.5,
+       f'h 0.5 -> 0.25 mm: central {cc:.4f} -> {cf:.4f} s0, every bin {wc:.4f} -> {wf:.4f} '
+       '(each to 1/1.5 or less)')
+
+loads = table(case, 'loads')
+P = -loads[-1]['top_Fy']
+c.true('reactionBalance', abs(loads[-1]['top_Fy'] + loads[-1]['bottom_Fy']) <= 1e-3 * P,
+       f'top {loads[-1]["top_Fy"]:.6g} N/m, bottom {loads[-1]["bottom_Fy"]:.6g} N/m '
+       f'(|sum| <= 1e-3 of {P:.5g})')
+
+energy = table(case, 'energy')[-1]
+c.true('energyBalance', abs(energy['balance']) <= 1e-3 * abs(energy['external']),
        f'kinetic + elastic + dissipated - external = {energy["balance"]:.3g} J '
-       f'vs external work {energy["external"]:.4g} J (tol 1 %)')
+       f'vs external work {energy["external"]:.4g} J (tol 0.1 %)')
+
+hold = table(os.path.join(run, 'hold'), 'loads')
+after = [r for r in hold if r['Time'] >= 1e-5 - 1e-12]
+still = max(abs(r['top_uy'] + 1e-6) for r in after)
+Fh = [-r['top_Fy'] for r in after]
+spread = (max(Fh) - min(Fh)) / max(Fh)
+c.true('holdFunction1', len(after) == 5 and still <= 1e-12 and spread <= 1e-3,
+       f'{len(after)} writes from 10 us: top platen at -1 um to {still:.2g} m, reaction '
+       f'{min(Fh):.6g}..{max(Fh):.6g} N/m (spread {spread:.2g}, tol 1e-3)')
+
+drift = max(math.hypot(r['centre_ux'], r['centre_uy']) for r in hold)
+c.true('monitorPoint', drift <= 1e-2 * 1e-6,
+       f'the disc centre (a gmsh Physical Point, monitor) moves at most {drift:.3g} m '
+       f'against the platens\' 1 um (tol 1 % of it: the load is symmetric, the mesh not)')
+c.refused('pointLoadRefused', os.path.join(run, 'badPointLoad'), 'log.fdemSolidFoam',
+          ("physical point 'centre'", 'needs facets', 'allowed on a point: fixed, velocity, monitor'))
+
+rs = table(os.path.join(run, 'qsRestart'), 'loads')[-1]
+dev = max(abs(rs[k] - loads[-1][k]) / max(abs(loads[-1][k]), 1e-30)
+          for k in ('top_Fy', 'bottom_Fy', 'top_uy'))
+c.true('quasiStaticRestart', abs(rs['Time'] - 3e-5) < 1e-12 and dev <= 1e-9,
+       f'restarted at 15 us: loads at {rs["Time"]:.3g} s differ by {dev:.2g} relative (tol 1e-9)')
+
+c.refused('badToleranceRefused', os.path.join(run, 'badTolerance'), 'log.fdemSolidFoam',
+          ("entry 'tolerance' = 2", 'quasiStatic', 'allowed 0 < tolerance < 1'),
+          'FOAM FATAL IO ERROR')
+ns = os.path.join(run, 'notStatic')
+c.refused('notStaticStops', ns, 'log.fdemSolidFoam',
+          ('quasiStatic: the load level of time 5e-06 s is not static after maxIterations = 10',
+           'out-of-balance force', 'allowed: more maxIterations', 'results up to here are written'))
+c.true('notStaticWritten', os.path.isfile(os.path.join(ns, 'VTK', 'fdemSolid.pvd')),
+       'the stopped run wrote its VTK series')
 
 pvd = open(os.path.join(case, 'VTK', 'fdemSolid.pvd')).read()
 nListed = len(re.findall(r'<DataSet', pvd))

@@ -90,4 +90,11 @@ pngs = [f for f in os.listdir(os.path.join(empty, 'pictures'))] \
 c.true('emptyCase', status == 0 and nNot >= 3 and not pngs,
        f'exit status {status} (0), {nNot} pictures listed "not made" with the '
        f'reason (>= 3), {len(pngs)} PNG written (0)')
+bad = os.path.join(run, 'badFidelity')
+status = int(open(os.path.join(bad, 'exitStatus')).read())
+text = open(os.path.join(bad, 'log.Allrun')).read()
+c.true('unknownFidelityRefused',
+       status != 0 and "Unknown fidelity level 'ultra'" in text and 'coarse standard fine' in text
+       and not os.path.exists(os.path.join(bad, 'log.fdemSolidFoam')),
+       f'./Allrun -fidelity ultra: exit status {status}, names the levels: {text.strip()[:120]}')
 c.exit()

@@ -794,3 +794,31 @@ TEST(gmshReader, truncatedAsciiNeverCrashes)
         EXPECT_EQ(nRead, 1);
     }
 }
+
+
+// A Physical Point: kept as its mesh point and group (the square's
+// centre, node tag 5, mesh point 4 after the unused node 9 is dropped);
+// one on a node no cell uses is an error that names it
+TEST(gmshReader, physicalPointKeptAndCheckedOnTheMesh)
+{
+    tempDir dir;
+    const std::string file = dir/"point.msh";
+    std::string text(square22);
+    text.replace(text.find("$PhysicalNames\n5\n"), 17,
+        "$PhysicalNames\n6\n0 7 \"probe\"\n");
+    text.replace(text.find("1 15 2 0 1 1"), 12, "1 15 2 7 1 5");
+    writeFile(file, text);
+    const conformingMesh m = gmshReader::read(file);
+    ASSERT_EQ(m.groupPoints.size(), 1u);
+    EXPECT_EQ(m.groupPointTags[0], 7);
+    const int p = m.groupPoints[0];
+    EXPECT_DOUBLE_EQ(m.x[p], 0.5);
+    EXPECT_DOUBLE_EQ(m.y[p], 0.5);
+    EXPECT_EQ(m.groupNames.at({0, 7}), "probe");
+
+    text.replace(text.find("1 15 2 7 1 5"), 12, "1 15 2 7 1 9");
+    writeFile(file, text);
+    const std::string msg = readError(file);
+    EXPECT_NE(msg.find("physical point group 'probe' is on no cell's vertex"),
+        std::string::npos) << msg;
+}

@@ -59,8 +59,25 @@ xyz = vtk_to_numpy(cc.GetOutput().GetPoints().GetData())
 near = [i for i in range(len(xyz)) if math.hypot(xyz[i][0], xyz[i][1]) < 0.1 * D]
 sxx = sum(stress[i][0] for i in near) / len(near)
 hondros = 2 * P[-1] / (math.pi * D * t)
+# Like with like: Hondros' field of the arcs (+-5 deg) averaged over the
+# same elements (etc/python/brazilian.py; its mean within 0.1 D is 0.95 of
+# the point value). A dynamic instant oscillates about the static field
+sys.path.insert(0, os.path.join(os.environ.get('FDEM_PROJECT_DIR', ''), 'etc', 'python'))
+try:
+    import brazilian
+    import numpy as np
+    pts = vtk_to_numpy(g.GetPoints().GetData())
+    X0 = pts - vtk_to_numpy(g.GetPointData().GetArray('displacement'))
+    conn = vtk_to_numpy(g.GetCells().GetData()).reshape(-1, 4)[:, 1:]
+    tri = X0[conn][near][:, :, :2]
+    area = 0.5 * np.abs((tri[:, 1, 0] - tri[:, 0, 0]) * (tri[:, 2, 1] - tri[:, 0, 1])
+                        - (tri[:, 2, 0] - tri[:, 0, 0]) * (tri[:, 1, 1] - tri[:, 0, 1]))
+    exact = brazilian.element_means(tri, P[-1], D / 2, math.radians(5))[0]
+    arc = f'; Hondros\' arc field over the same elements {np.sum(area*exact)/np.sum(area)/1e6:.4g} MPa'
+except ImportError:
+    arc = ' (etc/python/brazilian.py of $FDEM_PROJECT_DIR not found: . etc/bashrc sets it)'
 print(f'centre sigma_xx      {sxx/1e6:.4g} MPa over {len(near)} elements within 0.1 D; '
-      f'Hondros 2P/(pi D t) = {hondros/1e6:.4g} MPa; ratio {sxx/hondros:.4f}')
+      f'point value 2P/(pi D t) = {hondros/1e6:.4g} MPa; ratio {sxx/hondros:.4f}{arc}')
 
 # Cracks: where they start and whether they follow the loaded diameter (y)
 cfiles = glob.glob(os.path.join(case, 'VTK/fdemSolidCracks/*.vtu'))

@@ -53,12 +53,30 @@ fdem::boundaryConditions::boundaryConditions
         condition c;
         c.set = s;
         c.tag = d.findGroup(d.dim_ - 1, s.group);
-        if (c.tag < 0)
+        // Else a physical point: a monitor, or a point held (fixed,
+        // velocity); a surface load needs facets
+        const int pointTag = c.tag < 0 ? d.findGroup(0, s.group) : -1;
+        if (c.tag < 0 && pointTag < 0)
         {
             throw error(msg("boundary condition ", i, " group '", s.group,
-                "': no such facet group; allowed ", d.groupList(d.dim_ - 1)));
+                "': no such facet group or physical point; allowed ",
+                d.groupList(d.dim_ - 1), " or the points ", d.groupList(0)));
         }
-        c.name = d.groupName(d.dim_ - 1, c.tag);
+        if (pointTag >= 0)
+        {
+            c.tag = pointTag;
+            c.name = d.groupName(0, c.tag);
+            if (s.type == bcType::traction || s.type == bcType::pressure)
+            {
+                throw error(msg("boundary condition on the physical point '",
+                    c.name, "': type ", bcTypeToString(s.type), " needs "
+                    "facets; allowed on a point: fixed, velocity, monitor"));
+            }
+        }
+        else
+        {
+            c.name = d.groupName(d.dim_ - 1, c.tag);
+        }
         for (double v : s.value)
         {
             if (!std::isfinite(v))
@@ -72,7 +90,11 @@ fdem::boundaryConditions::boundaryConditions
             throw error(msg("boundary condition on '", c.name,
                 "' rampTime = ", s.rampTime, ": allowed >= 0"));
         }
-        for (int f = 0; f < int(d.facetGroup_.size()); ++f)
+        if (pointTag >= 0)
+        {
+            c.nodes = d.pointGroupNodes(pointTag);
+        }
+        for (int f = 0; pointTag < 0 && f < int(d.facetGroup_.size()); ++f)
         {
             if (d.facetGroup_[f] == c.tag)
             {
@@ -103,6 +125,40 @@ fdem::boundaryConditions::boundaryConditions
     {
         if (owner_[k] >= 0) constrained_.push_back(int(k));
     }
+    velocityNow_.assign(bc_.size(), {{0, 0, 0}});
+}
+
+
+std::array<double, 3> fdem::boundaryConditions::valueAt
+(
+    const int i,
+    const double t
+) const
+{
+    const condition& c = bc_[i];
+    const double r = ramp(i, t);
+    std::array<double, 3> v = c.set.valueOf ? c.set.valueOf(t) : c.set.value;
+    for (double& vk : v)
+    {
+        vk = r*vk;
+        if (!std::isfinite(vk))
+        {
+            throw error(msg("boundary condition on '", c.name, "': value = ",
+                vk, " at time ", t, " s: allowed finite values"));
+        }
+    }
+    return v;
+}
+
+
+void fdem::boundaryConditions::setVelocityTime(const double t)
+{
+    for (int i = 0; i < int(bc_.size()); ++i)
+    {
+        velocityNow_[i] =
+            bc_[i].set.type == bcType::velocity
+          ? valueAt(i, t) : std::array<double, 3>{{0, 0, 0}};
+    }
 }
 
 
@@ -123,7 +179,7 @@ void fdem::boundaryConditions::addSurfaceLoads
         const bcType type = c.set.type;
         if (type != bcType::traction && type != bcType::pressure) continue;
 
-        const double r = ramp(i, t);
+        const std::array<double, 3> value = valueAt(i, t);
         c.loadNode.clear();
         for (auto& l : c.loadForce) l.clear();
         c.force = {{0, 0, 0}};
@@ -135,12 +191,12 @@ void fdem::boundaryConditions::addSurfaceLoads
                 const auto a = d.facetAreaVector(fi, d.X0_);
                 const double A =
                     std::sqrt(a[0]*a[0] + a[1]*a[1] + a[2]*a[2]);
-                for (int k = 0; k < 3; ++k) F[k] = r*c.set.value[k]*A/dim;
+                for (int k = 0; k < 3; ++k) F[k] = value[k]*A/dim;
             }
             else
             {
                 const auto a = d.facetAreaVector(fi, x);
-                for (int k = 0; k < 3; ++k) F[k] = -r*c.set.value[0]*a[k]/dim;
+                for (int k = 0; k < 3; ++k) F[k] = -value[0]*a[k]/dim;
             }
             if (dim == 2) F[2] = 0;
             for (int q = 0; q < dim; ++q)

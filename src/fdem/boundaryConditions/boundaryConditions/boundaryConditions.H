@@ -14,7 +14,8 @@ Description
       - pressure: follower load -p n A on the current facet (p > 0
         compressive, pushing into the body), lumped area/dim per node;
       - monitor: nothing but the loads report.
-    Values ramp linearly over rampTime when it is > 0.
+    Values ramp linearly over rampTime when it is > 0, and follow a
+    function of time where the settings give one (valueOf).
 
 SourceFiles
     boundaryConditions.C
@@ -83,12 +84,22 @@ public:
         return (r > 0 && t < r) ? t/r : 1.0;
     }
 
-    //- Prescribed velocity component c of condition i at time t
-    double velocity(int i, int c, double t) const
-    {
-        return bc_[i].set.type == bcType::velocity
-            ? ramp(i, t)*bc_[i].set.value[c] : 0.0;
-    }
+    //- Value of condition i at time t: the ramp times valueOf(t) or
+    //  value; throws fdem::error for a value that is not finite
+    std::array<double, 3> valueAt(int i, double t) const;
+
+    //- The prescribed velocities at time t, for velocity(i, c): set once,
+    //  read by the threads of a step (a time function need not be
+    //  thread safe)
+    void setVelocityTime(double t);
+
+    //- Prescribed velocity component c of condition i at the time of the
+    //  last setVelocityTime
+    double velocity(int i, int c) const { return velocityNow_[i][c]; }
+
+    //- The velocities of setVelocityTime, per condition (0 but for
+    //  velocity conditions)
+    std::vector<std::array<double, 3>> velocityNow_;
 
     //- Evaluate the surface loads at time t on the current positions x
     //  and add them to f

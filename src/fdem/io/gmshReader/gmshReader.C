@@ -934,6 +934,17 @@ conformingMesh assemble
                 }
             }
         }
+        else if (d == 0 && !blk.physicals.empty())
+        {
+            for (std::size_t e = 0; e < n; ++e)
+            {
+                for (const int group : blk.physicals)
+                {
+                    mesh.groupPoints.push_back(vertex(blk, e, 0));
+                    mesh.groupPointTags.push_back(group);
+                }
+            }
+        }
         else if (d == mesh.dim - 1 && !blk.physicals.empty())
         {
             for (std::size_t e = 0; e < n; ++e)
@@ -983,6 +994,24 @@ conformingMesh assemble
     for (auto& f : mesh.facets)
     {
         for (int k = 0; k < nFv; ++k) f[k] = newIndex[f[k]];
+    }
+    // A physical point must be a vertex of the mesh's cells
+    for (std::size_t i = 0; i < mesh.groupPoints.size(); ++i)
+    {
+        const int p = newIndex[mesh.groupPoints[i]];
+        if (p < 0)
+        {
+            const auto it = raw.names.find({0, mesh.groupPointTags[i]});
+            throw ioError
+            (
+                ioError::where(fileName) + "physical point group '"
+              + (it != raw.names.end()
+                  ? it->second : std::to_string(mesh.groupPointTags[i]))
+              + "' is on no cell's vertex: allowed only points of the mesh"
+                " (embed the point in the surface or volume)"
+            );
+        }
+        mesh.groupPoints[i] = p;
     }
 
     // Mesh size, for tolerances
@@ -1082,6 +1111,10 @@ conformingMesh assemble
             std::make_pair(mesh.dim - 1, g),
             std::to_string(g)
         );
+    }
+    for (const int g : mesh.groupPointTags)
+    {
+        mesh.groupNames.emplace(std::make_pair(0, g), std::to_string(g));
     }
 
     return mesh;

@@ -46,6 +46,11 @@ struct conformingMesh
     //- Physical group tag of each facet (boundary condition)
     std::vector<int> facetGroup;
 
+    //- Physical points (gmsh Physical Point): the mesh point of each and
+    //  its group tag (a monitor, a pinned point)
+    std::vector<int> groupPoints;
+    std::vector<int> groupPointTags;
+
     //- Physical group names by (dimension, tag); a group without a name is
     //  referred to by its tag as a string
     std::map<std::pair<int, int>, std::string> groupNames;

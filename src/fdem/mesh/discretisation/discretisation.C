@@ -162,6 +162,25 @@ fdem::discretisation::discretisation(const conformingMesh& mesh)
         }
     }
 
+    // Physical points: every element's copy of the mesh point
+    if (mesh.groupPoints.size() != mesh.groupPointTags.size())
+    {
+        throw error("mesh: inconsistent array sizes (groupPoints, "
+            "groupPointTags)");
+    }
+    groupPointTags_ = mesh.groupPointTags;
+    groupPointNodes_.resize(mesh.groupPoints.size());
+    for (size_t i = 0; i < mesh.groupPoints.size(); ++i)
+    {
+        for (int n = 0; n < nNodes_; ++n)
+        {
+            if (nodePoint_[n] == mesh.groupPoints[i])
+            {
+                groupPointNodes_[i].push_back(n);
+            }
+        }
+    }
+
     // All cell faces, sorted: equal neighbours are interior facets
     std::vector<faceKey> faces;
     faces.reserve(size_t(nElements_)*nv);
@@ -333,7 +352,8 @@ int fdem::discretisation::findGroup
         }
     }
     const std::vector<int>& tags =
-        groupDim == dim_ ? elementGroup_ : facetGroup_;
+        groupDim == dim_ ? elementGroup_
+      : groupDim == 0 ? groupPointTags_ : facetGroup_;
     for (int t : std::set<int>(tags.begin(), tags.end()))
     {
         if (std::to_string(t) == nameOrTag) return t;
@@ -342,10 +362,28 @@ int fdem::discretisation::findGroup
 }
 
 
+std::vector<int> fdem::discretisation::pointGroupNodes(const int tag) const
+{
+    std::vector<int> nodes;
+    for (size_t i = 0; i < groupPointTags_.size(); ++i)
+    {
+        if (groupPointTags_[i] != tag) continue;
+        nodes.insert
+        (
+            nodes.end(), groupPointNodes_[i].begin(), groupPointNodes_[i].end()
+        );
+    }
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    return nodes;
+}
+
+
 std::string fdem::discretisation::groupList(int groupDim) const
 {
     const std::vector<int>& tags =
-        groupDim == dim_ ? elementGroup_ : facetGroup_;
+        groupDim == dim_ ? elementGroup_
+      : groupDim == 0 ? groupPointTags_ : facetGroup_;
     std::string s;
     for (int t : std::set<int>(tags.begin(), tags.end()))
     {

@@ -92,6 +92,14 @@ public:
     //- Owned node of the facet's element opposite the facet
     std::vector<int> facetOpposite_;
 
+    //- Physical points: the owned nodes of each (all elements' copies of
+    //  its mesh point), and its tag
+    std::vector<std::vector<int>> groupPointNodes_;
+    std::vector<int> groupPointTags_;
+
+    //- The owned nodes of point group tag (empty: none)
+    std::vector<int> pointGroupNodes(int tag) const;
+
     //- Group names by (dimension, tag)
     std::map<std::pair<int, int>, std::string> groupNames_;
 
