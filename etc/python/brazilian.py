@@ -88,18 +88,11 @@ def diameter_profile(vtu, P, R, alpha, strip, nBins=10):
     mean sigma_xx and sigma_yy of the FDEM (cell array 'stress') and of the
     exact field over the same elements. Returns a list of dicts (y, n,
     fdem_xx, exact_xx, fdem_yy, exact_yy) [m, Pa]"""
-    import vtk
-    from vtk.util.numpy_support import vtk_to_numpy
-    r = vtk.vtkXMLUnstructuredGridReader()
-    r.SetFileName(vtu)
-    r.Update()
-    g = r.GetOutput()
-    pts = vtk_to_numpy(g.GetPoints().GetData())
-    disp = g.GetPointData().GetArray('displacement')
-    X0 = pts - vtk_to_numpy(disp) if disp is not None else pts
-    conn = vtk_to_numpy(g.GetCells().GetData()).reshape(-1, 4)[:, 1:]
-    stress = vtk_to_numpy(g.GetCellData().GetArray('stress'))
-    iyy = 4 if stress.shape[1] == 9 else 1          # a full tensor, or xx yy zz xy yz xz
+    import fdemCase
+    g = fdemCase.read_vtu(vtu)
+    X0 = fdemCase.reference_points(g)
+    conn = fdemCase.simplices(g)
+    sxx, syy = fdemCase.component('xx', g), fdemCase.component('yy', g)
     tri = X0[conn][:, :, :2]                        # the reference geometry
     cen = tri.mean(axis=1)
     area = 0.5 * np.abs((tri[:, 1, 0] - tri[:, 0, 0]) * (tri[:, 2, 1] - tri[:, 0, 1])
@@ -116,6 +109,6 @@ def diameter_profile(vtu, P, R, alpha, strip, nBins=10):
         m = lambda v: float(np.sum(w * v) / np.sum(w))
         rows.append(dict(
             y=0.5 * (edges[b] + edges[b + 1]), n=int(inBin.sum()),
-            fdem_xx=m(stress[sel][inBin, 0]), exact_xx=m(exact[0][inBin]),
-            fdem_yy=m(stress[sel][inBin, iyy]), exact_yy=m(exact[1][inBin])))
+            fdem_xx=m(sxx[sel][inBin]), exact_xx=m(exact[0][inBin]),
+            fdem_yy=m(syy[sel][inBin]), exact_yy=m(exact[1][inBin])))
     return rows

@@ -51,72 +51,9 @@ DPI = 120
 
 # ----------------------------------------------------------------- reading
 
-def table(case, name):
-    """The columns of postProcessing/fdemSolid/<t>/<name>, all start times
-    in order (a restart's rows replace the overlapping ones), as a dict of
-    numpy arrays keyed by the names of the last header line."""
-    dirs = glob.glob(os.path.join(case, 'postProcessing', 'fdemSolid', '*'))
-
-    def num(d):
-        try:
-            return float(os.path.basename(d))
-        except ValueError:
-            return -1.0
-    names, rows = None, []
-    for d in sorted(dirs, key=num):
-        f = os.path.join(d, name)
-        if not os.path.exists(f):
-            continue
-        these = []
-        for line in open(f):
-            if line.startswith('#'):
-                p = line[1:].split()
-                if p:
-                    names = p
-            elif line.strip():
-                these.append([float(v) for v in line.split()])
-        if these:
-            rows = [r for r in rows if r[0] < these[0][0]] + these
-    if not rows or not names:
-        raise RuntimeError(f'no rows in postProcessing/fdemSolid/*/{name}')
-    a = np.array([r[:len(names)] for r in rows if len(r) >= len(names)])
-    return {n: a[:, i] for i, n in enumerate(names)}
-
-
-def series(case, name):
-    """[(time, path)] of VTK/<name>.pvd, in time order."""
-    pvd = os.path.join(case, 'VTK', name + '.pvd')
-    if not os.path.exists(pvd):
-        raise RuntimeError(f'no VTK/{name}.pvd')
-    out = []
-    for m in re.finditer(r'timestep="([^"]+)"[^>]*file="([^"]+)"', open(pvd).read()):
-        out.append((float(m.group(1)), os.path.join(case, 'VTK', m.group(2))))
-    if not out:
-        raise RuntimeError(f'VTK/{name}.pvd lists no file')
-    return sorted(out)
-
-
-def nearest(frames, t):
-    """The (time, path) of frames nearest to time t."""
-    return min(frames, key=lambda f: abs(f[0] - t))
-
-
-def read_vtu(path):
-    import vtk
-    r = vtk.vtkXMLUnstructuredGridReader()
-    r.SetFileName(path)
-    r.Update()
-    return r.GetOutput()
-
-
-def _np(a):
-    from vtk.util.numpy_support import vtk_to_numpy
-    return vtk_to_numpy(a)
-
-
-def cell_array(g, name):
-    a = g.GetCellData().GetArray(name)
-    return None if a is None else _np(a).astype(float)
+# The readers: the project's one module (etc/python/fdemCase.py)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from fdemCase import table, series, nearest, read_vtu, cell_array, _np, probes  # noqa: E402,F401
 
 
 def sigma1_of(g):
@@ -480,16 +417,10 @@ def stagnation_series(case):
     rho p + backPressure, as summary.py."""
     rho = _control(case, 'rho', 1000, ('constant', 'transportProperties'))
     pb = _control(case, 'backPressure', 0)
-    rows = []
-    for f in sorted(glob.glob(os.path.join(case, 'postProcessing', 'probes', '*', 'p'))):
-        for line in open(f):
-            v = line.split()
-            if line.startswith('#') or len(v) < 2:
-                continue
-            rows.append((float(v[0]), float(v[1])))
+    rows = [(r[0], r[1]) for r in probes(case, 'p')]
     if not rows:
         raise RuntimeError('no postProcessing/probes/*/p')
-    a = np.array(sorted(rows))
+    a = np.array(rows)
     return a[:, 0], rho*a[:, 1] + pb
 
 

@@ -1,59 +1,18 @@
-"""Small readers for OpenFOAM ASCII case data, used by the case tests.
-
-Only what the checks need: the internalField of a vol field written in
-ASCII, numbers from a solver log, and one PASS/FAIL line per check in the
-format that Alltest counts.
+"""The case tests' checks: one PASS/FAIL line per check in the format
+that Alltest counts. The readers (.dat tables, VTK, the internalField of
+an ASCII vol field, numbers from a log) are etc/python/fdemCase.py's,
+imported here for the checks.
 """
 import os
 import re
 import sys
 
 
-def read_internal_field(path):
-    """Values of internalField: a list of floats or of float tuples."""
-    text = open(path).read()
-    m = re.search(r'internalField\s+(uniform|nonuniform)\s+', text)
-    if not m:
-        raise ValueError(f'{path}: no internalField')
-    rest = text[m.end():]
-    if m.group(1) == 'uniform':
-        raise ValueError(f'{path}: internalField is uniform')
-    m2 = re.match(r'List<(\w+)>\s*(\d+)\s*\(', rest)
-    if not m2:
-        raise ValueError(f'{path}: cannot parse the nonuniform list')
-    n = int(m2.group(2))
-    body = rest[m2.end():]
-    if m2.group(1) == 'scalar':
-        vals = [float(v) for v in body.split(None, n)[:n]]
-    else:
-        vals = [tuple(float(c) for c in t.split())
-                for t in re.findall(r'\(([^()]*)\)', body)[:n]]
-    if len(vals) != n:
-        raise ValueError(f'{path}: {len(vals)} values for {n} listed')
-    return vals
-
-
-def dat_rows(path):
-    """Rows of a function object's .dat table (writeFile format: comment
-    header whose last '# Time ...' line names the columns) as dicts keyed
-    by those names."""
-    names, rows = None, []
-    for line in open(path):
-        if line.startswith('#'):
-            p = line[1:].split()
-            if p and p[0] == 'Time':
-                names = p
-        elif line.strip():
-            rows.append(dict(zip(names, [float(v) for v in line.split()])))
-    return rows
-
-
-def last_match(path, pattern):
-    """Last float captured by pattern (one group) in a log file."""
-    found = re.findall(pattern, open(path).read())
-    if not found:
-        raise ValueError(f'{path}: no line matches {pattern!r}')
-    return float(found[-1])
+# The readers are the project's one module (etc/python/fdemCase.py)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                '..', '..', 'etc', 'python'))
+from fdemCase import (  # noqa: E402,F401
+    dat_rows, last_match, last_vtu, probes, read_internal_field, read_vtu, rows, series)
 
 
 class checks:

@@ -117,7 +117,8 @@ namespace
 void Foam::fdemProperties::checkEntries
 (
     const dictionary& dict,
-    const wordList& allowed
+    const wordList& allowed,
+    const bool nearOnly
 )
 {
     for (const entry& e : dict)
@@ -138,11 +139,22 @@ void Foam::fdemProperties::checkEntries
                 nearest = w;
             }
         }
+        const bool near = best <= max(label(2), label(key.size()/3));
+        if (nearOnly && !near)
+        {
+            continue;
+        }
         FatalIOErrorInFunction(dict)
             << "unknown entry '" << key << "' in " << dict.name();
-        if (best <= max(label(2), label(key.size()/3)))
+        if (near)
         {
             FatalIOError << " (did you mean '" << nearest << "'?)";
+        }
+        if (nearOnly)
+        {
+            FatalIOError
+                << " (other names are allowed here as $variables, not"
+                << " this close to a keyword)";
         }
         FatalIOError
             << "; allowed: " << flatOutput(allowed) << exit(FatalIOError);
@@ -156,6 +168,15 @@ fdem::materialSettings Foam::fdemProperties::readMaterial
 )
 {
     fdem::materialSettings m;
+    checkEntries
+    (
+        dict,
+        {
+            "E", "nu", "rho", "damping", "massDamping", "initialStress",
+            "initialVelocity", "poroModel", "biotUndrainedCoeffs",
+            "biotDrainedCoeffs"
+        }
+    );
     m.E = getAbove(dict, "E", 0);
     m.nu = dict.get<scalar>("nu");
     if (!(m.nu > -1 && m.nu < 0.5))
@@ -233,6 +254,14 @@ fdem::jointSettings Foam::fdemProperties::readJointClass
 )
 {
     fdem::jointSettings j;
+    checkEntries
+    (
+        dict,
+        {
+            "kn", "kt", "kc", "model", "elasticCoeffs", "cohesiveCoeffs",
+            "intraGrain", "interGrain"
+        }
+    );
     j.kn = getAbove(dict, "kn", 0);
     j.kt = getAboveOrDefault(dict, "kt", j.kn, 0);
     j.kc = getAboveOrDefault(dict, "kc", -1, 0);
@@ -247,6 +276,14 @@ Foam::fdemProperties::readBoundaryCondition(const dictionary& dict)
 {
     fdem::boundaryConditionSettings bc;
     bc.group = dict.dictName();
+    checkEntries
+    (
+        dict,
+        {
+            "type", "value", "valueCoeffs", "components", "rampTime",
+            "porePressure"
+        }
+    );
 
     const word type = dict.get<word>("type");
     try
@@ -341,6 +378,18 @@ void Foam::fdemProperties::readSettings()
 {
     const dictionary& dict = *this;
 
+    // A misspelt keyword at the top (the rest may be $variables)
+    checkEntries
+    (
+        dict,
+        {
+            "mesh", "materials", "joints", "contact", "boundaryConditions",
+            "poreWater", "gravity", "quasiStatic", "safetyFactor",
+            "rigidFragmentVolume", "deltaT", "vtkFormat"
+        },
+        true
+    );
+
     meshFile_ = dict.get<fileName>("mesh");
     meshFile_.expand();
     if (!meshFile_.isAbsolute())
@@ -394,6 +443,7 @@ void Foam::fdemProperties::readSettings()
     if (dict.found("contact"))
     {
         const dictionary& contact = dict.subDict("contact");
+        checkEntries(contact, {"model", "penaltyCoeffs"});
         settings_.contactModel = contact.get<word>("model");
         settings_.contactCoeffs = readCoeffs(contact, settings_.contactModel);
     }

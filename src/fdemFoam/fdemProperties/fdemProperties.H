@@ -290,11 +290,14 @@ public:
 
         //- Refuse an entry of dict not in allowed (a misspelt optional
         //  entry would silently be its default): a FatalIOError naming it,
-        //  the nearest allowed one and the list
+        //  the nearest allowed one and the list. nearOnly: refuse only an
+        //  entry within a misspelling of an allowed one (a dictionary's top
+        //  level, whose other entries may be $variables)
         static void checkEntries
         (
             const dictionary& dict,
-            const wordList& allowed
+            const wordList& allowed,
+            const bool nearOnly = false
         );
 };
 

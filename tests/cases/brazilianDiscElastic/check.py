@@ -39,6 +39,9 @@ Checks:
 - badToleranceRefused, notStaticStops: quasiStatic tolerance 2 is refused
   naming the entry; maxIterations 10 stops the run naming the level, the
   residual and what to do, with the results up to it written;
+- bad<Material|Joint|Contact|Bc|Top>Entry: a misspelt entry in a
+  material, the joints, the contact, a boundary condition and at the top
+  of fdemProperties is refused, naming it and the nearest keyword;
 - the VTK series lists every write;
 - E = -1 is refused: non-zero exit, message naming the file, entry, value;
 - a solid deltaT of twice the stable step is refused likewise;
@@ -59,7 +62,7 @@ import sys
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, '..', '..', 'lib'))
 sys.path.insert(0, os.path.join(here, '..', '..', '..', 'etc', 'python'))
-from foamCase import checks, dat_rows
+from foamCase import checks, last_vtu, rows
 import brazilian
 
 run = sys.argv[1]
@@ -70,13 +73,7 @@ R = D / 2
 alpha = math.radians(5)
 
 
-def table(case, name):
-    return dat_rows(glob.glob(os.path.join(case, f'postProcessing/fdemSolid/*/{name}.dat'))[0])
-
-
-def last_vtu(case):
-    return max(glob.glob(os.path.join(case, 'VTK', 'fdemSolid', '*.vtu')),
-               key=lambda f: int(f.rsplit('_', 1)[1].split('.')[0]))
+table = rows
 
 
 errors = {}
@@ -144,6 +141,15 @@ c.refused('notStaticStops', ns, 'log.fdemSolidFoam',
            'out-of-balance force', 'allowed: more maxIterations', 'results up to here are written'))
 c.true('notStaticWritten', os.path.isfile(os.path.join(ns, 'VTK', 'fdemSolid.pvd')),
        'the stopped run wrote its VTK series')
+
+for name, key, near in (('badMaterialEntry', 'dampng', 'damping'),
+                        ('badJointEntry', 'kN', 'kn'),
+                        ('badContactEntry', 'modle', 'model'),
+                        ('badBcEntry', 'rampTme', 'rampTime'),
+                        ('badTopEntry', 'safetyFacter', 'safetyFactor')):
+    c.refused(name, os.path.join(run, name), 'log.fdemSolidFoam',
+              (f"unknown entry '{key}'", f"did you mean '{near}'", 'allowed:'),
+              'FOAM FATAL IO ERROR')
 
 pvd = open(os.path.join(case, 'VTK', 'fdemSolid.pvd')).read()
 nListed = len(re.findall(r'<DataSet', pvd))

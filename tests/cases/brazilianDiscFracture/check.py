@@ -29,21 +29,13 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', '..', 'lib'))
-from foamCase import checks
+from foamCase import checks, last_vtu, read_vtu, rows  # noqa: E402
 
 case = sys.argv[1]
 c = checks('brazilianDiscFracture')
 D, R = 10e-3, 5e-3
 
-names, rows = None, []
-for line in open(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*/loads.dat'))[0]):
-    if line.startswith('#'):
-        p = line[1:].split()
-        if p and p[0] == 'Time':
-            names = p
-    elif line.strip():
-        rows.append([float(v) for v in line.split()])
-P = np.array([-r[names.index('top_Fy')] for r in rows])
+P = np.array([-r['top_Fy'] for r in rows(case, 'loads')])
 k = int(P.argmax())
 sigt = 2*P[k]/(math.pi*D*1.0)
 c.close('indirectStrength', sigt/1e6, 5.59, 0.10, unit=' MPa')
@@ -51,12 +43,7 @@ c.true('split', P[-1] < 0.5*P[k],
        f'platen load at the end {P[-1]:.4g} N/m = {100*P[-1]/P[k]:.0f} % of the peak '
        f'{P[k]:.4g} N/m (< 50 %)')
 
-files = glob.glob(os.path.join(case, 'VTK/fdemSolidCracks/*.vtu'))
-last = max(files, key=lambda f: int(f.rsplit('_', 1)[1].split('.')[0]))
-r = vtk.vtkXMLUnstructuredGridReader()
-r.SetFileName(last)
-r.Update()
-g = r.GetOutput()
+g = read_vtu(last_vtu(case, 'fdemSolidCracks'))
 n = g.GetNumberOfCells()
 if n == 0:
     c.true('cracks', False, 'no broken joint')

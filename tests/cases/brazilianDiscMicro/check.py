@@ -52,24 +52,18 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'lib'))
-from foamCase import checks, dat_rows                     # noqa: E402
+from foamCase import checks, last_vtu, read_vtu, rows     # noqa: E402
 
 D, R = 10e-3, 5e-3
 
 
 def loads(case):
-    rows = dat_rows(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*/loads.dat'))[0])
-    return (np.array([r['Time'] for r in rows]),
-            -np.array([r['top_Fy'] for r in rows]))
+    r = rows(case, 'loads')
+    return (np.array([x['Time'] for x in r]), -np.array([x['top_Fy'] for x in r]))
 
 
 def cracks(case):
-    files = glob.glob(os.path.join(case, 'VTK/fdemSolidCracks/*.vtu'))
-    last = max(files, key=lambda f: int(f.rsplit('_', 1)[1].split('.')[0]))
-    r = vtk.vtkXMLUnstructuredGridReader()
-    r.SetFileName(last)
-    r.Update()
-    g = r.GetOutput()
+    g = read_vtu(last_vtu(case, 'fdemSolidCracks'))
     if g.GetNumberOfCells() == 0:
         return None
     cc = vtk.vtkCellCenters()

@@ -28,19 +28,15 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', '..', 'lib'))
-from foamCase import checks
+from foamCase import checks, read_vtu  # noqa: E402
+from foamCase import last_vtu as last_file  # noqa: E402
 
 run = sys.argv[1]
 c = checks('confinement')
 
 
 def last_vtu(case):
-    files = glob.glob(os.path.join(case, 'VTK', 'fdemSolid', '*.vtu'))
-    f = max(files, key=lambda f: int(f.rsplit('_', 1)[1].split('.')[0]))
-    r = vtk.vtkXMLUnstructuredGridReader()
-    r.SetFileName(f)
-    r.Update()
-    return r.GetOutput()
+    return read_vtu(last_file(case))
 
 
 def field(g, name, cell=True):

@@ -22,7 +22,7 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'lib'))
-from foamCase import checks, dat_rows
+from foamCase import checks, read_vtu, rows  # noqa: E402
 
 run = sys.argv[1]
 c = checks('extremes')
@@ -41,15 +41,10 @@ def tail(name, log='log', n=6):
 
 
 def table(name, what):
-    f = glob.glob(os.path.join(run, name, 'postProcessing/fdemSolid/*', what + '.dat'))
-    return dat_rows(f[0]) if f else []
+    return rows(os.path.join(run, name), what)
 
 
-def vtu(path):
-    r = vtk.vtkXMLUnstructuredGridReader()
-    r.SetFileName(path)
-    r.Update()
-    return r.GetOutput()
+vtu = read_vtu
 
 
 def solidFields(name):

@@ -41,13 +41,13 @@ import glob
 import os
 import sys
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', '..', 'lib'))
-from foamCase import checks, dat_rows
+from foamCase import checks, rows  # noqa: E402
 
 run = sys.argv[1]
 c = checks('jetOnSolid')
 
 def table(name, case=run):
-    return dat_rows(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*', name))[0])
+    return rows(case, name)
 
 cp = table('coupling.dat')
 tail = cp[2 * len(cp) // 3:]

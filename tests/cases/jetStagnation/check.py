@@ -12,16 +12,15 @@ Mesh: 128 x 64 = 8192 cells of 0.625 mm (16 across the slot);
 import os
 import sys
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', '..', 'lib'))
-from foamCase import last_match, checks
+from foamCase import last_match, checks, probes
 
 run = sys.argv[1]
 c = checks('jetStagnation')
 U, rho = 1.0, 1.0
 
-rows = [l.split() for l in open(os.path.join(
-    run, 'postProcessing', 'probes', '0', 'p')) if not l.startswith('#')]
-t = [float(r[0]) for r in rows]
-pStag = [float(r[1]) for r in rows]
+rows = probes(run, 'p')
+t = [r[0] for r in rows]
+pStag = [r[1] for r in rows]
 c.close('stagnationPressure', pStag[-1], 0.5*rho*U**2, 0.10, unit=' m2/s2')
 
 # Steady: the last 0.05 s

@@ -25,32 +25,23 @@ import os
 import sys
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, '..', '..', 'lib'))
-from foamCase import checks, dat_rows
+from foamCase import checks, rows, series
+import fdemCase
 import numpy as np
-import vtk
-from vtk.util.numpy_support import vtk_to_numpy
 
 run = sys.argv[1]
 case = os.path.join(run, 'column')
 c = checks('quasiStatic')
 W, H, rho = 2e-3, 1e-2, 2000.0
 
-loads = dat_rows(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*/loads.dat'))[0])
-frames = sorted(glob.glob(os.path.join(case, 'VTK', 'fdemSolid', '*.vtu')),
-                key=lambda f: int(f.rsplit('_', 1)[1].split('.')[0]))
+loads = rows(case, 'loads')
+frames = [f for _, f in series(case)]
 for row, frame, g in zip(loads, frames[1:], (5e3, 1e4)):
     weight = rho * g * H * W
     c.close(f'weight_{row["Time"]:.3g}', row['bottom_Fy'], weight, 1e-3, unit=' N/m')
-    r = vtk.vtkXMLUnstructuredGridReader()
-    r.SetFileName(frame)
-    r.Update()
-    grid = r.GetOutput()
-    pts = vtk_to_numpy(grid.GetPoints().GetData())
-    X0 = pts - vtk_to_numpy(grid.GetPointData().GetArray('displacement'))
-    conn = vtk_to_numpy(grid.GetCells().GetData()).reshape(-1, 4)[:, 1:]
-    cen = X0[conn].mean(axis=1)
-    s = vtk_to_numpy(grid.GetCellData().GetArray('stress'))
-    syy, sxx = s[:, 4], s[:, 0]
+    grid = fdemCase.read_vtu(frame)
+    cen = fdemCase.reference_points(grid)[fdemCase.simplices(grid)].mean(axis=1)
+    syy, sxx = fdemCase.component('yy', grid), fdemCase.component('xx', grid)
     exact = -rho * g * (H - cen[:, 1])
     scale = rho * g * H
     bins = np.linspace(0, H, 6)
@@ -64,7 +55,7 @@ for row, frame, g in zip(loads, frames[1:], (5e3, 1e4)):
            f'g = {g:g} m/s^2: sigma_yy per bin within {worst:.4f} of rho g H = {scale:.4g} Pa '
            f'(tol 0.005), |sigma_xx| {sx:.4f} (tol 0.005)')
 
-e = dat_rows(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*/energy.dat'))[0])[-1]
+e = rows(case, 'energy')[-1]
 c.true('energyBalance', abs(e['balance']) <= 1e-3 * abs(e['external']),
        f'balance {e["balance"]:.3g} J vs external work {e["external"]:.4g} J (tol 0.1 %)')
 c.exit()

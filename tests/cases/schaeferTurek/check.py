@@ -14,7 +14,7 @@ import os
 import re
 import sys
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', '..', 'lib'))
-from foamCase import read_internal_field, last_match, checks
+from foamCase import read_internal_field, last_match, checks, probes
 
 run = sys.argv[1]
 c = checks('schaeferTurek')
@@ -58,9 +58,8 @@ drift = abs(cD[-1] - cD[-101])/cD[-1]
 c.true('steadyState', drift <= 5e-3,
        f'|cD(t) - cD(t - 0.5 s)|/cD = {drift:.3g} (tol 5e-3)')
 
-probes = os.path.join(run, 'ib', 'postProcessing', 'probes', '0', 'p')
-last = [l for l in open(probes) if not l.startswith('#')][-1].split()
-dp = float(last[1]) - float(last[2])
+last = probes(os.path.join(run, 'ib'), 'p')[-1]
+dp = last[1] - last[2]
 c.close('pressureDifference', dp, 0.11752, 0.05, unit=' m2/s2')
 
 # Eq. (4)-(5): the penalty drives U to Usolid; div(u_hat) stays small

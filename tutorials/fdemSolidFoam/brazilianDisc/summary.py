@@ -5,38 +5,26 @@ tensile strength 2 P_peak/(pi D t).
 
 Usage: python3 summary.py [case]   (prints one line per quantity)
 """
-import glob
 import math
 import os
 import sys
 
 case = sys.argv[1] if len(sys.argv) > 1 else '.'
 D, t = 10e-3, 1.0
+# The project's readers (etc/python, on PYTHONPATH after . etc/bashrc)
+sys.path.insert(0, os.path.join(os.environ.get('FDEM_PROJECT_DIR', ''), 'etc', 'python'))
+import fdemCase  # noqa: E402
 
-def read_dat(path):
-    rows, names = [], None
-    for line in open(path):
-        if line.startswith('#'):
-            parts = line[1:].split()
-            if parts and parts[0] == 'Time':
-                names = parts
-            continue
-        if line.strip():
-            rows.append([float(v) for v in line.split()])
-    return names, rows
-
-names, rows = read_dat(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*/loads.dat'))[0])
-iTop = names.index('top_Fy')
-iTopU, iBotU = names.index('top_uy'), names.index('bottom_uy')
-P = [-r[iTop] for r in rows]                     # compressive platen load [N/m]
-closure = [r[iBotU] - r[iTopU] for r in rows]    # platen approach [m]
+rows = fdemCase.rows(case, 'loads')
+P = [-r['top_Fy'] for r in rows]                           # compressive platen load [N/m]
+closure = [r['bottom_uy'] - r['top_uy'] for r in rows]      # platen approach [m]
 k = max(range(len(P)), key=lambda i: P[i])
-print(f'peak load            {P[k]:.6g} N/m at platen closure {closure[k]*1e6:.4g} um (t = {rows[k][0]:.4g} s)')
+print(f'peak load            {P[k]:.6g} N/m at platen closure {closure[k]*1e6:.4g} um (t = {rows[k]["Time"]:.4g} s)')
 print(f'indirect strength    {2*P[k]/(math.pi*D*t)/1e6:.4g} MPa = 2 P_peak/(pi D t)')
 n = len(P)
 i0, i1 = n // 3, n - 1
 slope = (P[i1] - P[i0]) / (closure[i1] - closure[i0])
-print(f'secant stiffness     {slope:.4g} N/m per m between t = {rows[i0][0]:.3g} and {rows[i1][0]:.3g} s')
+print(f'secant stiffness     {slope:.4g} N/m per m between t = {rows[i0]["Time"]:.3g} and {rows[i1]["Time"]:.3g} s')
 
 try:
     import vtk
@@ -45,13 +33,8 @@ except ImportError:
     print('centre stress        (python3-vtk9 not installed)')
     sys.exit(0)
 
-last = sorted(glob.glob(os.path.join(case, 'VTK/fdemSolid/*.vtu')),
-              key=lambda f: int(f.rsplit('_', 1)[1].split('.')[0]))[-1]
-r = vtk.vtkXMLUnstructuredGridReader()
-r.SetFileName(last)
-r.Update()
-g = r.GetOutput()
-stress = vtk_to_numpy(g.GetCellData().GetArray('stress'))
+g = fdemCase.read_vtu(fdemCase.last_vtu(case))
+stress = fdemCase.cell_array(g, 'stress')
 cc = vtk.vtkCellCenters()
 cc.SetInputData(g)
 cc.Update()
@@ -62,14 +45,10 @@ hondros = 2 * P[-1] / (math.pi * D * t)
 # Like with like: Hondros' field of the arcs (+-5 deg) averaged over the
 # same elements (etc/python/brazilian.py; its mean within 0.1 D is 0.95 of
 # the point value). A dynamic instant oscillates about the static field
-sys.path.insert(0, os.path.join(os.environ.get('FDEM_PROJECT_DIR', ''), 'etc', 'python'))
 try:
     import brazilian
     import numpy as np
-    pts = vtk_to_numpy(g.GetPoints().GetData())
-    X0 = pts - vtk_to_numpy(g.GetPointData().GetArray('displacement'))
-    conn = vtk_to_numpy(g.GetCells().GetData()).reshape(-1, 4)[:, 1:]
-    tri = X0[conn][near][:, :, :2]
+    tri = fdemCase.reference_points(g)[fdemCase.simplices(g)][near][:, :, :2]
     area = 0.5 * np.abs((tri[:, 1, 0] - tri[:, 0, 0]) * (tri[:, 2, 1] - tri[:, 0, 1])
                         - (tri[:, 2, 0] - tri[:, 0, 0]) * (tri[:, 1, 1] - tri[:, 0, 1]))
     exact = brazilian.element_means(tri, P[-1], D / 2, math.radians(5))[0]
@@ -80,13 +59,8 @@ print(f'centre sigma_xx      {sxx/1e6:.4g} MPa over {len(near)} elements within 
       f'point value 2P/(pi D t) = {hondros/1e6:.4g} MPa; ratio {sxx/hondros:.4f}{arc}')
 
 # Cracks: where they start and whether they follow the loaded diameter (y)
-cfiles = glob.glob(os.path.join(case, 'VTK/fdemSolidCracks/*.vtu'))
-if cfiles:
-    last = max(cfiles, key=lambda f: int(f.rsplit('_', 1)[1].split('.')[0]))
-    r = vtk.vtkXMLUnstructuredGridReader()
-    r.SetFileName(last)
-    r.Update()
-    g = r.GetOutput()
+if os.path.exists(os.path.join(case, 'VTK', 'fdemSolidCracks.pvd')):
+    g = fdemCase.read_vtu(fdemCase.last_vtu(case, 'fdemSolidCracks'))
     n = g.GetNumberOfCells()
     if n == 0:
         print('cracks               none')
@@ -108,7 +82,7 @@ if cfiles:
         third = sum(1 for i in first if abs(xyz[i][1]) < R / 3 and abs(xyz[i][0]) < 0.2 * R)
         print(f'first 10 % of cracks {central} of {len(first)} within |x| < 0.2 R, |y| < R/2 '
               f'({third} within |y| < R/3)')
-        pk = rows[k][0]
+        pk = rows[k]['Time']
         print(f'by the peak          {sum(1 for i in range(n) if when[i] <= pk)} broken joints '
               f'(the first breaks at {when[i0]/pk:.3f} of the peak time)')
         band = sum(1 for i in range(n) if abs(xyz[i][0]) < 0.2 * R)

@@ -17,20 +17,15 @@ from vtk.util.numpy_support import vtk_to_numpy
 case = sys.argv[1] if len(sys.argv) > 1 else '.'
 D, t = 10e-3, 1.0
 R = D/2
+# The project's readers (etc/python, on PYTHONPATH after . etc/bashrc)
+sys.path.insert(0, os.path.join(os.environ.get('FDEM_PROJECT_DIR', ''), 'etc', 'python'))
+import fdemCase  # noqa: E402
 
-names, rows = None, []
-for line in open(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*/loads.dat'))[0]):
-    if line.startswith('#'):
-        p = line[1:].split()
-        if p and p[0] == 'Time':
-            names = p
-    elif line.strip():
-        rows.append([float(v) for v in line.split()])
-iTop, iTopU, iBotU = names.index('top_Fy'), names.index('top_uy'), names.index('bottom_uy')
-P = [-r[iTop] for r in rows]
-closure = [r[iBotU] - r[iTopU] for r in rows]
+rows = fdemCase.rows(case, 'loads')
+P = [-r['top_Fy'] for r in rows]
+closure = [r['bottom_uy'] - r['top_uy'] for r in rows]
 k = max(range(len(P)), key=lambda i: P[i])
-print(f'peak load            {P[k]:.6g} N/m at platen closure {closure[k]*1e6:.4g} um (t = {rows[k][0]:.4g} s)')
+print(f'peak load            {P[k]:.6g} N/m at platen closure {closure[k]*1e6:.4g} um (t = {rows[k]["Time"]:.4g} s)')
 print(f'indirect strength    {2*P[k]/(math.pi*D*t)/1e6:.4g} MPa = 2 P_peak/(pi D t)')
 i0 = next(i for i in range(len(P)) if P[i] > 0.2*P[k])
 i1 = next(i for i in range(len(P)) if P[i] > 0.6*P[k])
@@ -56,12 +51,7 @@ grains = len(set(g for e in edges.values() for g in e))
 print(f'mesh                 {nTri} elements, {grains} grains, {len(inner)} joints, '
       f'{nInter} inter-grain ({100*nInter/len(inner):.1f} %)')
 
-files = glob.glob(os.path.join(case, 'VTK/fdemSolidCracks/*.vtu'))
-last = max(files, key=lambda f: int(f.rsplit('_', 1)[1].split('.')[0]))
-r = vtk.vtkXMLUnstructuredGridReader()
-r.SetFileName(last)
-r.Update()
-g = r.GetOutput()
+g = fdemCase.read_vtu(fdemCase.last_vtu(case, 'fdemSolidCracks'))
 n = g.GetNumberOfCells()
 if n == 0:
     print('cracks               none')
@@ -77,7 +67,7 @@ print(f'cracks               {n}: {sum(mode == 1)} tensile, {sum(mode == 2)} she
       f'{sum(mode == 3)} mixed ({100*sum(mode == 3)/n:.0f} % mixed)')
 print(f'inter-grain cracks   {int(inter.sum())} of {n} ({100*inter.sum()/n:.1f} %; '
       f'{100*nInter/len(inner):.1f} % of the joints are inter-grain)')
-pk = rows[k][0]
+pk = rows[k]['Time']
 before = when <= pk
 print(f'by the peak          {int(before.sum())} broken, {int(inter[before].sum())} inter-grain')
 order = np.argsort(when)

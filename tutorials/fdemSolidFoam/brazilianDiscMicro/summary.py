@@ -27,35 +27,17 @@ from vtk.util.numpy_support import vtk_to_numpy
 
 case = sys.argv[1] if len(sys.argv) > 1 else '.'
 D, tA, PA, sigA = 10e-3, 6.85e-3, 0.337e3, 3.133e6     # Table 3, sample A
+# The project's readers (etc/python, on PYTHONPATH after . etc/bashrc)
+sys.path.insert(0, os.path.join(os.environ.get('FDEM_PROJECT_DIR', ''), 'etc', 'python'))
+import fdemCase  # noqa: E402
 R = D/2
 
 
 def loads(case):
     """Time, platen load P [N/m] and platen closure [m], all start times in
     order (a restart's rows replace the overlapping ones)."""
-    def start(d):
-        try:
-            return float(os.path.basename(d))
-        except ValueError:
-            return -1.0
-    rows = []
-    for d in sorted(glob.glob(os.path.join(case, 'postProcessing/fdemSolid/*')), key=start):
-        f = os.path.join(d, 'loads.dat')
-        if not os.path.exists(f):
-            continue
-        these = []
-        for line in open(f):
-            if line.startswith('#'):
-                p = line[1:].split()
-                if p and p[0] == 'Time':
-                    names = p
-            elif line.strip():
-                these.append([float(v) for v in line.split()])
-        if these:
-            rows = [r for r in rows if r[0] < these[0][0]] + these
-    a = np.array(rows)
-    return (a[:, 0], -a[:, names.index('top_Fy')],
-            a[:, names.index('bottom_uy')] - a[:, names.index('top_uy')])
+    c = fdemCase.table(case, 'loads')
+    return c['Time'], -c['top_Fy'], c['bottom_uy'] - c['top_uy']
 
 
 def mesh(case):
@@ -81,12 +63,7 @@ def mesh(case):
 
 
 def cracks(case):
-    files = glob.glob(os.path.join(case, 'VTK/fdemSolidCracks/*.vtu'))
-    last = max(files, key=lambda f: int(f.rsplit('_', 1)[1].split('.')[0]))
-    r = vtk.vtkXMLUnstructuredGridReader()
-    r.SetFileName(last)
-    r.Update()
-    g = r.GetOutput()
+    g = fdemCase.read_vtu(fdemCase.last_vtu(case, 'fdemSolidCracks'))
     if g.GetNumberOfCells() == 0:
         return None
     arr = lambda n: vtk_to_numpy(g.GetCellData().GetArray(n))

@@ -3,8 +3,12 @@ immersed (ibPimpleFoam) and body-fitted (pimpleFoam) runs, against the
 benchmark (cD = 5.5795, dp = 0.11752; cD = 2 F_D/(rho Ubar^2 D))."""
 import os
 import re
+import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
+# The project's readers (etc/python, on PYTHONPATH after . etc/bashrc)
+sys.path.insert(0, os.path.join(os.environ.get('FDEM_PROJECT_DIR', ''), 'etc', 'python'))
+import fdemCase  # noqa: E402
 rho, Ubar, D, depth = 1.0, 0.2, 0.1, 0.01
 cDref, dpref = 5.5795, 0.11752
 
@@ -15,9 +19,8 @@ def last(path, pattern):
 
 
 def dp(case):
-    rows = [l.split() for l in open(os.path.join(
-        case, 'postProcessing', 'probes', '0', 'p')) if not l.startswith('#')]
-    return float(rows[-1][1]) - float(rows[-1][2])
+    last = fdemCase.probes(case, 'p')[-1]
+    return last[1] - last[2]
 
 
 def row(name, case, app, cD):

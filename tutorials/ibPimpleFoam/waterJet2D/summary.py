@@ -20,16 +20,15 @@ import struct
 import sys
 
 
+# The project's readers (etc/python, on PYTHONPATH after . etc/bashrc)
+sys.path.insert(0, os.path.join(os.environ.get('FDEM_PROJECT_DIR', ''), 'etc', 'python'))
+import fdemCase  # noqa: E402
+
+
 def table(case, name):
-    """Rows (lists of floats) of postProcessing/fdemSolid/<t>/<name>."""
-    files = sorted(glob.glob(os.path.join(case, 'postProcessing', 'fdemSolid',
-                                          '*', name)))
-    rows = []
-    for f in files:
-        for line in open(f):
-            if line.strip() and not line.startswith('#'):
-                rows.append([float(v) for v in line.split()])
-    return rows
+    """Rows (lists of floats, in the columns' order) of
+    postProcessing/fdemSolid/<t>/<name>, all start times (fdemCase.rows)."""
+    return [list(r.values()) for r in fdemCase.rows(case, name)]
 
 
 def read_vtu(path):
@@ -317,13 +316,9 @@ def results(case='.'):
     pBack = control(case, 'backPressure', 0)
     r['backPressure'] = pBack
     pk, tk = 0.0, 0.0
-    for f in glob.glob(os.path.join(case, 'postProcessing', 'probes', '*', 'p')):
-        for line in open(f):
-            if line.startswith('#'):
-                continue
-            v = line.split()
-            if len(v) > 1 and float(v[1]) > pk:
-                pk, tk = float(v[1]), float(v[0])
+    for v in fdemCase.probes(case, 'p'):
+        if v[1] > pk:
+            pk, tk = v[1], v[0]
     r['peakStagnation'] = rho*pk + pBack
     r['peakStagnationTime'] = tk
 
