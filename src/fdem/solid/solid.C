@@ -631,7 +631,15 @@ int fdem::solid::advance(const double deltaT, const double maxStep)
         const double rest = deltaT - done;
         const double dtS =
             maxStep > 0 ? std::min(maxStep, stableTimeStep()) : stableTimeStep();
-        long n = std::max(1L, long(std::ceil(rest/dtS*(1 - 1e-12))));
+        const double nSteps = std::ceil(rest/dtS*(1 - 1e-12));
+        if (!(nSteps + double(nTotal) < double(std::numeric_limits<int>::max())))
+        {
+            throw error(msg("advance deltaT = ", deltaT, " s needs ", nSteps,
+                " more steps of ", dtS, " s: allowed at most ",
+                std::numeric_limits<int>::max(), " in one advance (a shorter"
+                " time step of the case)"));
+        }
+        long n = std::max(1L, long(nSteps));
         while (rest/n > dtS) ++n;
         const double dt = rest/n;
         const bool activeBefore = contactActive();
@@ -1055,7 +1063,8 @@ void fdem::solid::stepDim(const double dt)
     // dx.M dx of the free components and |applied|^2
     const signed char* owner = bcs.owner_.data();
     const bool water = bool(flow_);
-    constexpr int nSums = Relax ? 8 : 4;
+    constexpr int nSums = Relax ? 9 : 5;
+    const double vLimit = speedLimit_;
     const double relaxDamping = Relax ? relax_.damping() : 0.0;
     std::array<std::vector<double>, 3>& fPrev = relax_.previousForce();
     const auto ns = chunkedLoop<nSums>
@@ -1101,6 +1110,9 @@ void fdem::solid::stepDim(const double dt)
                     acc[1] += fe*vn;
                     acc[3] += fw*vn;
                 }
+                // Diverging (or not a number): counted, stopped below,
+                // before the next forces overflow
+                if (!(std::abs(vp) <= vLimit)) acc[nSums - 1] += 1;
                 v_[c][n] = vp;
                 if (!rigid_.rigid(n)) x_[c][n] += dt*vp;
             }
@@ -1190,6 +1202,12 @@ void fdem::solid::stepDim(const double dt)
     // Relaxing, the time is the load level's
     if (!Relax) time_ += dt;
     ++nSteps_;
+    if (ns[nSums - 1] > 0)
+    {
+        throw divergence(msg("in the solid's step ", nSteps_, " at ", time_,
+            " s, ", ns[nSums - 1], " node velocity components above ",
+            speedLimit_, " m/s or not a number"));
+    }
 
     // Implicit flow every 'interval' steps, on the new positions
     if (flow_)

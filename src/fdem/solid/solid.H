@@ -58,6 +58,7 @@ SourceFiles
 #include "jointLaw.H"
 
 #include <array>
+#include <cmath>
 #include <functional>
 #include <iosfwd>
 #include <memory>
@@ -227,6 +228,11 @@ public:
 
         //- Largest node speed [m/s]; infinity if any is not finite
         double maxNodeSpeed() const;
+
+        //- Stop a step (fdem::error) where a node velocity component
+        //  exceeds this [m/s] or is not a number: the blow-up is caught
+        //  before the next forces overflow (default: no limit)
+        void setSpeedLimit(double v) { speedLimit_ = v; }
 
         //- Take the stable step with contact active from now on, whether
         //  or not it is (the same steps for every pass of a strongly
@@ -597,6 +603,9 @@ private:
 
         double time_;
         long nSteps_;
+
+        //- Node velocity components above it stop the step
+        double speedLimit_ = HUGE_VAL;
 
         energies energy_;
 

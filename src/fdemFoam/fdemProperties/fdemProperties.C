@@ -178,6 +178,15 @@ fdem::materialSettings Foam::fdemProperties::readMaterial
         }
     );
     m.E = getAbove(dict, "E", 0);
+    // Bounds of matter (diamond 1.2e12 Pa, osmium 22,600 kg/m^3) with room
+    // to spare: beyond them a typo (a missing "e-3", Pa for MPa twice)
+    if (!(m.E <= 1e14))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'E' = " << m.E << " in " << dict.name() << ": allowed"
+            << " 0 < E <= 1e14 Pa (the stiffest solid, diamond, has 1.2e12)"
+            << exit(FatalIOError);
+    }
     m.nu = dict.get<scalar>("nu");
     if (!(m.nu > -1 && m.nu < 0.5))
     {
@@ -186,6 +195,13 @@ fdem::materialSettings Foam::fdemProperties::readMaterial
             << ": allowed -1 < nu < 0.5" << exit(FatalIOError);
     }
     m.rho = getAbove(dict, "rho", 0);
+    if (!(m.rho <= 1e6))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'rho' = " << m.rho << " in " << dict.name()
+            << ": allowed 0 < rho <= 1e6 kg/m^3 (the densest solid, osmium,"
+            << " has 22,600)" << exit(FatalIOError);
+    }
     m.damping = getAboveOrDefault(dict, "damping", 0, 0, false);
     m.massDamping = getAboveOrDefault(dict, "massDamping", 0, 0, false);
     if (dict.found("initialStress"))

@@ -462,6 +462,8 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
             << exit(FatalIOError);
     }
 
+    solid_->setSpeedLimit(maxSpeed_);
+
     Info<< type() << ' ' << name() << ": " << solid_->dim() << "D solid from "
         << properties_->meshFile().name() << ": "
         << solid_->nElements() << " elements, " << solid_->nNodes()
@@ -476,7 +478,20 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
     {
         Info<< ", user time step " << properties_->deltaT() << " s";
     }
-    Info<< ", " << label(time_.deltaTValue()/dtSolid) + 1
+    // The sub-steps of a time step are counted in an int (the count of a
+    // quasi-static level's relaxation steps is maxIterations')
+    const scalar nSubPerStep = time_.deltaTValue()/dtSolid;
+    if (!(nSubPerStep < scalar(labelMax)) && !properties_->settings().quasiStatic.on)
+    {
+        FatalIOErrorInFunction(time_.controlDict())
+            << "entry 'deltaT' = " << time_.deltaTValue() << " in "
+            << time_.controlDict().name() << ": " << nSubPerStep
+            << " solid steps of " << dtSolid << " s (the stable step of "
+            << properties_->objectPath() << ") in one time step; allowed"
+            << " at most " << labelMax << ": a shorter deltaT"
+            << exit(FatalIOError);
+    }
+    Info<< ", " << label(nSubPerStep) + 1
         << " sub-steps per time step of " << time_.deltaTValue() << " s"
         << nl << endl;
 
@@ -640,18 +655,26 @@ void Foam::functionObjects::fdemSolid::readCouplingScheme
 
 void Foam::functionObjects::fdemSolid::checkDiverged()
 {
-    const scalar vMax = solid_->maxNodeSpeed();
-    if (vMax <= maxSpeed_)
+    if (solid_->maxNodeSpeed() > maxSpeed_)
     {
-        return;
+        stopDiverged(std::string());
     }
+}
+
+
+void Foam::functionObjects::fdemSolid::stopDiverged(const std::string& where)
+{
+    const scalar vMax = solid_->maxNodeSpeed();
+    const std::string caught = where.empty() ? where : " (" + where + ")";
     // Keep what was computed: the tables and the solid as it is now
     writeDatFiles();
     write();
     FatalErrorInFunction
         << "the solution diverged at time " << time_.timeName() << " s (step "
         << time_.timeIndex() << "): largest solid node speed " << vMax
-        << " m/s, above maxSpeed " << maxSpeed_ << " m/s (default: the"
+        << " m/s, above maxSpeed " << maxSpeed_ << " m/s"
+        << caught.c_str()
+        << " (default: the"
         << " largest P-wave speed; a node that fast has a strain above 1)."
         << nl << "    The results up to here are written (postProcessing/"
         << name() << ", VTK/" << name() << ".pvd). Coupled runs: a very"
@@ -673,6 +696,11 @@ int Foam::functionObjects::fdemSolid::advanceSolid(const scalar target)
     try
     {
         nSub = solid_->advance(deltaT, properties_->deltaT());
+    }
+    catch (const fdem::divergence& e)
+    {
+        // Caught inside the solid's steps, before its forces overflow
+        stopDiverged(std::string(e.what()).substr(6));
     }
     catch (const std::exception& e)
     {

@@ -276,6 +276,11 @@ class fdemSolid
         //  moves faster than maxSpeed_
         void checkDiverged();
 
+        //- Stop the run as diverged, its results written: the fastest
+        //  node's speed against maxSpeed (where: the solid's step it was
+        //  caught in, or empty)
+        void stopDiverged(const std::string& where);
+
         //- Append the current state to the .dat files
         void writeDatFiles();
 

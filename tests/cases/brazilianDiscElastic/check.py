@@ -42,6 +42,12 @@ Checks:
 - bad<Material|Joint|Contact|Bc|Top>Entry: a misspelt entry in a
   material, the joints, the contact, a boundary condition and at the top
   of fdemProperties is refused, naming it and the nearest keyword;
+- hugeERefused, subStepOverflowRefused: E = 1e22 Pa (beyond matter) and
+  a time step of 8.4e9 solid steps (beyond an int: it was a SIGFPE) are
+  refused, naming the entry, the value and the bound;
+- blowUpStopsInStep, blowUpWritten: a platen at 3000 m/s with 1 us time
+  steps diverges within the first time step: stopped at the solid step
+  where a node passes maxSpeed (step 5), results written, no SIGFPE;
 - the VTK series lists every write;
 - E = -1 is refused: non-zero exit, message naming the file, entry, value;
 - a solid deltaT of twice the stable step is refused likewise;
@@ -150,6 +156,20 @@ for name, key, near in (('badMaterialEntry', 'dampng', 'damping'),
     c.refused(name, os.path.join(run, name), 'log.fdemSolidFoam',
               (f"unknown entry '{key}'", f"did you mean '{near}'", 'allowed:'),
               'FOAM FATAL IO ERROR')
+
+c.refused('hugeERefused', os.path.join(run, 'badHugeE'), 'log.fdemSolidFoam',
+          ("entry 'E' = 1e+22", 'allowed 0 < E <= 1e14 Pa'), 'FOAM FATAL IO ERROR')
+c.refused('subStepOverflowRefused', os.path.join(run, 'badSubSteps'), 'log.fdemSolidFoam',
+          ("entry 'deltaT' = 10", 'solid steps of', 'allowed at most 2147483647'),
+          'FOAM FATAL IO ERROR')
+
+bu = os.path.join(run, 'blowUp')
+c.refused('blowUpStopsInStep', bu, 'log.fdemSolidFoam',
+          ('the solution diverged at time', "in the solid's step", 'above maxSpeed',
+           'results up to here are written'))
+c.true('blowUpWritten', os.path.isfile(os.path.join(bu, 'VTK', 'fdemSolid.pvd'))
+       and 'sigFpe::sigHandler' not in open(os.path.join(bu, 'log.fdemSolidFoam')).read(),
+       'the diverged run wrote its VTK series, no floating point exception')
 
 pvd = open(os.path.join(case, 'VTK', 'fdemSolid.pvd')).read()
 nListed = len(re.findall(r'<DataSet', pvd))

@@ -35,6 +35,18 @@ public:
 };
 
 
+//- The solution diverged (a node faster than the solid's speed limit):
+//  the caller stops the run as its own divergence guard does
+class divergence
+:
+    public error
+{
+public:
+
+    using error::error;
+};
+
+
 //- Build a message from streamable parts, e.g.
 //  throw error(msg("entry 'E' = ", E, " in material '", name, "': must be > 0"))
 template<class... Args>
