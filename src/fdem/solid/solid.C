@@ -94,6 +94,7 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
             (
                 stVenantKirchhoff::from(m->second, settings.flow.fluid, name)
             );
+            materialNames_.push_back(name);
             for (const double v : m->second.initialVelocity)
             {
                 if (!std::isfinite(v))
@@ -202,6 +203,10 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
             }
         }
     }
+
+    // An in-situ stress the joints cannot carry: an intact rock holding it
+    // does not exist (its joints would break at the first step)
+    checkInitialStress();
 
     // Pore pressure
     for (const stVenantKirchhoff& m : materials_)
@@ -765,6 +770,75 @@ std::array<double, 3> fdem::solid::computeForces()
         std::chrono::duration<double>(clock::now() - tJoints).count();
 
     return {{es[0], es[1], Wj}};
+}
+
+
+void fdem::solid::checkInitialStress() const
+{
+    for (size_t k = 0; k < materials_.size(); ++k)
+    {
+        const stVenantKirchhoff& m = materials_[k];
+        bool any = false;
+        for (const double s : m.S0) any = any || s != 0;
+        if (!any) continue;
+
+        // Principal stresses of the effective in-situ stress (pores at p0),
+        // in the plane in 2D (the joints' planes contain z)
+        const double p = m.poro.active() ? m.poro.alpha*m.poro.p0 : 0.0;
+        Eigen::Matrix3d S;
+        S << m.S0[0] + p, m.S0[3], m.S0[5],
+             m.S0[3], m.S0[1] + p, m.S0[4],
+             m.S0[5], m.S0[4], m.S0[2] + p;
+        double s1, s3;
+        if (dim_ == 2)
+        {
+            const double c = 0.5*(S(0, 0) + S(1, 1));
+            const double r = std::hypot(0.5*(S(0, 0) - S(1, 1)), S(0, 1));
+            s1 = c + r;
+            s3 = c - r;
+        }
+        else
+        {
+            const Eigen::Vector3d e =
+                Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(S).eigenvalues();
+            s1 = e(2);
+            s3 = e(0);
+        }
+
+        const std::string& name = materialNames_[k];
+        for (const auto& law : jointLaws_)
+        {
+            const auto* cj = dynamic_cast<const cohesiveJoint*>(law.get());
+            if (!cj) continue;
+            // Every plane through the principal directions of s1 and s3
+            const double C = 0.5*(s1 + s3), R = 0.5*(s1 - s3);
+            double worst = -HUGE_VAL, sn = 0, tau = 0;
+            for (int i = 0; i <= 180; ++i)
+            {
+                const double th = M_PI*i/180;
+                const double n = C + R*std::cos(2*th);
+                const double t = std::abs(R*std::sin(2*th));
+                const double f = std::max
+                (
+                    n/cj->ft(),
+                    t/(cj->cohesion() + std::max(0.0, -n)*cj->tanPhi())
+                );
+                if (f > worst) { worst = f; sn = n; tau = t; }
+            }
+            if (worst >= 1)
+            {
+                throw error(msg("material '", name, "': entry 'initialStress'"
+                    " (effective, pores at p0) has principal stresses ", s1,
+                    ", ", s3, " Pa, beyond the joints' strength: on the "
+                    "worst plane sigma_n = ", sn, " Pa, tau = ", tau,
+                    " Pa against ft = ", cj->ft(), " Pa, c + max(0, "
+                    "-sigma_n) tan(phi) = ", cj->cohesion()
+                    + std::max(0.0, -sn)*cj->tanPhi(), " Pa (", worst,
+                    " of it); allowed: an in-situ stress inside the "
+                    "envelope (an intact rock cannot carry more)"));
+            }
+        }
+    }
 }
 
 

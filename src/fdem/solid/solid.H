@@ -569,6 +569,7 @@ private:
         //- Material of each element (index into materials_) and materials
         std::vector<int> elementMaterial_;
         std::vector<stVenantKirchhoff> materials_;
+        std::vector<std::string> materialNames_;
 
         //- Lumped nodal mass rho V0/(dim+1)
         std::vector<double> mass_;
@@ -590,6 +591,10 @@ private:
 
         //- Gravity that varies in time (empty: gravity_ stays)
         std::function<std::array<double, 3>(double)> gravityOf_;
+
+        //- Throw fdem::error for a material whose in-situ stress is past
+        //  its cohesive joints' strength (tension or Mohr-Coulomb)
+        void checkInitialStress() const;
 
         //- gravity_ at time t from gravityOf_ (checked finite)
         void updateGravity(double t);

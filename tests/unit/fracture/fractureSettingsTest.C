@@ -133,3 +133,45 @@ TEST(fractureSettings, classesAndStableStep)
         ratio, std::sqrt(Mu/Md), dt0);
     EXPECT_NEAR(ratio, std::sqrt(Mu/Md), 1e-3);
 }
+
+
+// An in-situ stress the cohesive joints cannot carry is refused with its
+// numbers (Gildehaus: ft 3.5 MPa, c 17.5 MPa, phi 23 deg): a confined
+// state inside the envelope is taken; a tension of 4 MPa (> ft) and a
+// uniaxial compression of 100 MPa (tau 50 MPa on the 45-degree plane
+// against c + 50 tan(23 deg) = 38.7 MPa) are not; elastic joints carry
+// anything
+TEST(fractureSettings, initialStressBeyondTheEnvelopeRefused)
+{
+    using namespace fdemTest;
+    auto build = [](const std::array<double, 6>& s0, const std::string& law)
+    {
+        fdem::solidSettings set;
+        fdem::materialSettings m = material(gildehaus::E, gildehaus::nu, gildehaus::rho);
+        m.initialStress = s0;
+        set.materials["solid"] = m;
+        set.joints = cohesiveGildehaus(20*gildehaus::E);
+        if (law == "elastic") set.joints.model = "elastic";
+        fdem::solid s(twoTriangles(1e-3, 5e-4), set);
+        return s.nElements();
+    };
+    EXPECT_EQ(build({{-5e6, -0.1e6, -5e6, 0, 0, 0}}, "cohesive"), 2);
+    for (const auto& s0 :
+        {std::array<double, 6>{{4e6, 0, 0, 0, 0, 0}},
+         std::array<double, 6>{{-100e6, 0, 0, 0, 0, 0}}})
+    {
+        try
+        {
+            build(s0, "cohesive");
+            ADD_FAILURE() << "initialStress (" << s0[0] << ", ...) not refused";
+        }
+        catch (const fdem::error& e)
+        {
+            const std::string msg = e.what();
+            EXPECT_NE(msg.find("material 'solid': entry 'initialStress'"), std::string::npos) << msg;
+            EXPECT_NE(msg.find("beyond the joints' strength"), std::string::npos) << msg;
+            EXPECT_NE(msg.find("ft = 3500000"), std::string::npos) << msg;
+        }
+    }
+    EXPECT_EQ(build({{-100e6, 0, 0, 0, 0, 0}}, "elastic"), 2);
+}
