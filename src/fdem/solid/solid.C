@@ -974,7 +974,6 @@ int fdem::solid::advanceQuasiStatic(const double deltaT)
     time_ += deltaT;
     relax_.newLevel();
     const std::vector<double> reactionBefore = relax_.reaction();
-    const double dt = stableTimeStep();
     const long maxIterations = relax_.settings().maxIterations;
     long it = 0;
     bool isStatic = false;
@@ -992,7 +991,8 @@ int fdem::solid::advanceQuasiStatic(const double deltaT)
                 "run where the body has no static state (a crack running, "
                 "fragments flying)"));
         }
-        stepDim<Dim, true>(dt);
+        // The stable step of now: the contact lowers it once joints break
+        stepDim<Dim, true>(stableTimeStep());
         ++it;
         isStatic = relax_.update(relaxSums_);
     }
