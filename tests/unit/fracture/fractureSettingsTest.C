@@ -175,3 +175,49 @@ TEST(fractureSettings, initialStressBeyondTheEnvelopeRefused)
     }
     EXPECT_EQ(build({{-100e6, 0, 0, 0, 0, 0}}, "elastic"), 2);
 }
+
+
+// A value of the wrong type in a Coeffs dictionary is an error naming it,
+// not the default and not "missing": a word for a number (required ft,
+// optional modeThreshold) and a number for a word (softening)
+TEST(fractureSettings, wrongTypeInCoeffsRefused)
+{
+    using namespace fdemTest;
+    auto message = [](fdem::jointSettings j)
+    {
+        fdem::solidSettings set;
+        set.materials["solid"] = material(gildehaus::E, gildehaus::nu, gildehaus::rho);
+        set.joints = j;
+        try
+        {
+            fdem::solid s(twoTriangles(1e-3, 5e-4), set);
+        }
+        catch (const fdem::error& e)
+        {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    fdem::jointSettings j = cohesiveGildehaus(20*gildehaus::E);
+    fdem::modelCoeffs c("cohesiveCoeffs");
+    for (const auto& s : j.coeffs.scalars()) if (s.first != "ft") c.set(s.first, s.second);
+    c.setWord("softening", "munjiza");
+    c.setWord("ft", "high");
+    fdem::jointSettings a = j;
+    a.coeffs = c;
+    std::string m = message(a);
+    EXPECT_NE(m.find("entry 'ft' = high in cohesiveCoeffs: allowed a number"), std::string::npos) << m;
+
+    fdem::jointSettings b = j;
+    b.coeffs.set("softening", 2);
+    b.coeffs = [&]() { fdem::modelCoeffs d("cohesiveCoeffs");
+        for (const auto& s : j.coeffs.scalars()) d.set(s.first, s.second);
+        d.set("softening", 2); return d; }();
+    m = message(b);
+    EXPECT_NE(m.find("entry 'softening' = 2 in cohesiveCoeffs: allowed a word"), std::string::npos) << m;
+
+    fdem::jointSettings o = j;
+    o.coeffs.setWord("modeThreshold", "half");
+    m = message(o);
+    EXPECT_NE(m.find("entry 'modeThreshold' = half in cohesiveCoeffs: allowed a number"), std::string::npos) << m;
+}

@@ -46,6 +46,18 @@ private:
     std::map<std::string, double> scalars_;
     std::map<std::string, std::string> words_;
 
+    //- A word where a number belongs (or the reverse) is an error, not
+    //  the default nor "missing"
+    void notAWord(const std::string& key) const
+    {
+        const auto w = words_.find(key);
+        if (w != words_.end())
+        {
+            throw error(msg("entry '", key, "' = ", w->second, " in ", name_,
+                ": allowed a number"));
+        }
+    }
+
     void checkRange(const std::string& key, double v, double lower, check c) const
     {
         if ((c == above && !(v > lower)) || (c == atLeast && !(v >= lower)))
@@ -78,6 +90,7 @@ public:
     //- A required scalar, range-checked
     double get(const std::string& key, double lower = 0, check c = any) const
     {
+        notAWord(key);
         const auto it = scalars_.find(key);
         if (it == scalars_.end())
         {
@@ -96,6 +109,7 @@ public:
         check c = any
     ) const
     {
+        notAWord(key);
         const auto it = scalars_.find(key);
         if (it == scalars_.end()) return deflt;
         checkRange(key, it->second, lower, c);
@@ -105,6 +119,12 @@ public:
     //- An optional word
     std::string getWordOrDefault(const std::string& key, const std::string& d) const
     {
+        const auto n = scalars_.find(key);
+        if (n != scalars_.end())
+        {
+            throw error(msg("entry '", key, "' = ", n->second, " in ", name_,
+                ": allowed a word"));
+        }
         const auto it = words_.find(key);
         return it == words_.end() ? d : it->second;
     }
