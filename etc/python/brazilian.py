@@ -82,6 +82,13 @@ def element_means(tri, P, R, alpha):
     return out
 
 
+def triangle_areas(tri):
+    """Areas of triangles tri[e, vertex, (x, y)]"""
+    tri = np.asarray(tri, float)
+    return 0.5 * np.abs((tri[:, 1, 0] - tri[:, 0, 0]) * (tri[:, 2, 1] - tri[:, 0, 1])
+                        - (tri[:, 2, 0] - tri[:, 0, 0]) * (tri[:, 1, 1] - tri[:, 0, 1]))
+
+
 def diameter_profile(vtu, P, R, alpha, strip, nBins=10):
     """Along the loaded diameter: the elements whose centroid is within
     |x| < strip, in nBins bins of y over (-R, R); per bin the area-weighted
@@ -95,8 +102,7 @@ def diameter_profile(vtu, P, R, alpha, strip, nBins=10):
     sxx, syy = fdemCase.component('xx', g), fdemCase.component('yy', g)
     tri = X0[conn][:, :, :2]                        # the reference geometry
     cen = tri.mean(axis=1)
-    area = 0.5 * np.abs((tri[:, 1, 0] - tri[:, 0, 0]) * (tri[:, 2, 1] - tri[:, 0, 1])
-                        - (tri[:, 2, 0] - tri[:, 0, 0]) * (tri[:, 1, 1] - tri[:, 0, 1]))
+    area = triangle_areas(tri)
     sel = np.where(np.abs(cen[:, 0]) < strip)[0]
     exact = element_means(tri[sel], P, R, alpha)
     edges = np.linspace(-R, R, nBins + 1)

@@ -49,8 +49,7 @@ try:
     import brazilian
     import numpy as np
     tri = fdemCase.reference_points(g)[fdemCase.simplices(g)][near][:, :, :2]
-    area = 0.5 * np.abs((tri[:, 1, 0] - tri[:, 0, 0]) * (tri[:, 2, 1] - tri[:, 0, 1])
-                        - (tri[:, 2, 0] - tri[:, 0, 0]) * (tri[:, 1, 1] - tri[:, 0, 1]))
+    area = brazilian.triangle_areas(tri)
     exact = brazilian.element_means(tri, P[-1], D / 2, math.radians(5))[0]
     arc = f'; Hondros\' arc field over the same elements {np.sum(area*exact)/np.sum(area)/1e6:.4g} MPa'
 except ImportError:
