@@ -13,6 +13,7 @@ tmp<fvVectorMatrix> tUEqn
 fvVectorMatrix& UEqn = tUEqn.ref();
 
 #include "immersedBodyUEqn.H"
+#include "immersedFragmentsUEqn.H"
 
 UEqn.relax();
 

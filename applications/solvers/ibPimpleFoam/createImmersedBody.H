@@ -72,6 +72,40 @@ volScalarField solidInflowCoeff
 );
 
 // Write them only once there is a solid
+// The unresolved fragments' drag on the fluid (set by fdemSolid's
+// coupling at the end of each step, Foam::fluidCoupling): the fluid is
+// relaxed towards the fragments' velocity, fvm::Sp(fragmentDrag, U) -
+// fragmentDragSource, fragmentDragSource = fragmentDrag Ufragment - the
+// pressure-gradient force's reaction per unit fluid mass
+volScalarField fragmentDrag
+(
+    IOobject
+    (
+        "fragmentDrag",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    mesh,
+    dimensionedScalar(inv(dimTime), Zero),
+    zeroGradientFvPatchScalarField::typeName
+);
+volVectorField fragmentDragSource
+(
+    IOobject
+    (
+        "fragmentDragSource",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    mesh,
+    dimensionedVector(dimAcceleration, Zero),
+    zeroGradientFvPatchVectorField::typeName
+);
+
 if (!alphaSolid.headerOk())
 {
     alphaSolid.writeOpt() = IOobject::NO_WRITE;
@@ -138,3 +172,4 @@ const immersedBodyForce ibForce(alphaSolid, Usolid, rhoRef, penaltyFactor);
 // from the fluid (updateImmersedBody.H)
 bool immersedBodyActive = false;
 bool immersedBodyInflow = false;
+bool immersedFragments = false;

@@ -75,6 +75,12 @@ Description
     (2D: per metre), logged every step with its pressure part
         F_p = -rho_f sum_c alpha_s grad(p) V_c.
 
+    Fragments too small for the fluid mesh (fdemSolid's unresolvedCells,
+    Foam::fluidCoupling) are carried as particles, not immersed bodies:
+    the fluid receives the reaction of their drag and pressure-gradient
+    force, + fvm::Sp(fragmentDrag, U) - fragmentDragSource
+    (immersedFragmentsUEqn.H; both zero without such fragments).
+
     \heading Required fields
     \plaintable
         U          | Velocity [m/s]

@@ -17,3 +17,8 @@ immersedBodyInflow =
     gMax(solidInflowCoeff.primitiveField()) > 0
  || gMax(mag(solidInflow.primitiveField())) > 0
 );
+
+// Are there fragments too small for the fluid mesh to resolve, carried as
+// particles (fragmentDrag, set by fdemSolid at the end of the last step)?
+// Without them the momentum equation is the one above.
+immersedFragments = (gMax(fragmentDrag.primitiveField()) > 0);

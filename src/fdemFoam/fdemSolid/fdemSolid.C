@@ -146,13 +146,17 @@ void Foam::functionObjects::fdemSolid::writeFileHeaders()
         f,
         "eroded: detached fragments moved more than their size (largest"
         " element) from where they were; carriedOut: detached fragments"
-        " whose centroid left the fluid domain"
+        " whose centroid left the fluid domain; unresolved: eroded"
+        " fragments too small for the fluid mesh, carried as particles"
+        " (fluidCoupling unresolvedCells)"
     );
     writeCommented(f, "Time");
     writeTabbed(f, "nFragments");
     writeTabbed(f, "detachedVolume");
     writeTabbed(f, "erodedVolume");
     writeTabbed(f, "carriedOutVolume");
+    writeTabbed(f, "nUnresolved");
+    writeTabbed(f, "unresolvedVolume");
     f << endl;
 }
 
@@ -247,7 +251,8 @@ void Foam::functionObjects::fdemSolid::writeDatFiles()
     writeCurrentTime(f);
     const std::array<scalar, 2> er = erodedVolume();
     f   << tab << nFragments_ << tab << detachedVolume_ << tab << er[0]
-        << tab << er[1] << endl;
+        << tab << er[1] << tab << (coupling_ ? coupling_->nUnresolved() : 0)
+        << tab << (coupling_ ? coupling_->unresolvedVolume() : 0) << endl;
 }
 
 
@@ -384,6 +389,7 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
             // there with its own reason
             "backPressure", "minPressure", "addedMassCoeff", "fluidForces",
             "p", "U", "mapping", "mapInterval", "fluidMassExchange",
+            "unresolvedCells",
             "rhoFluid"
         }
     );
@@ -907,8 +913,12 @@ bool Foam::functionObjects::fdemSolid::execute()
             Info<< ", wet cracks " << st.nWetCracks << " (p max "
                 << st.maxCrackPressure << " Pa)";
         }
-        Info<< ", fragments " << nFragments_
-            << ", wall " << wall << " s, ETA "
+        Info<< ", fragments " << nFragments_;
+        if (coupling_ && coupling_->nUnresolved())
+        {
+            Info<< " (" << coupling_->nUnresolved() << " carried as particles)";
+        }
+        Info<< ", wall " << wall << " s, ETA "
             << (done > 0 ? label(wall*toGo/done + 0.5) : label(0)) << " s"
             << endl;
     }

@@ -107,6 +107,7 @@ Usage
         addedMassCoeff | added mass of detached fragments, C_a (coupled) | no | 1
         mapInterval  | map the solid every N-th step (coupled) | no      | 1
         fluidMassExchange | the water that enters the rock's pores and cracks leaves the fluid (coupled, with poreWater; Foam::fluidCoupling) | no | yes
+        unresolvedCells | fragments that have left the rock with an equivalent diameter below this many fluid cells leave the immersed body and are carried as particles (coupled; Foam::fluidCoupling); 0: all resolved, >= 0 | no | 3
         mapping      | solid -> fluid mapping (coupled), see solidToFluidMapping | no | { model exactOverlap; }
         couplingScheme | explicit (staggered, once a step) or strong (the solid advanced again within the step until the fluid force on it converges; ibPimpleFoam) | no | explicit
         strongCouplingCoeffs | method (IQNILS or aitken, Foam::couplingAcceleration), maxIterations (>= 1), tolerance (relative force residual, > 0), relaxation (the first update's factor, in (0, 1]) | no | IQNILS, 20, 1e-3, 0.5

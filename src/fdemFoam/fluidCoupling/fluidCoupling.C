@@ -35,7 +35,17 @@ Foam::fluidCoupling::fluidCoupling(const fvMesh& mesh, const dictionary& dict)
     fluidForceUncavitated_(Zero),
     massExchange_(dict.getOrDefault<Switch>("fluidMassExchange", true)),
     waterToRock_(0),
-    waterTaken_(0)
+    waterTaken_(0),
+    unresolvedCells_
+    (
+        fdemProperties::getAboveOrDefault(dict, "unresolvedCells", 3, 0, false)
+    ),
+    fragments_(),
+    nCracksAtFragments_(-1),
+    nUnresolved_(0),
+    nUnresolvedAtMap_(0),
+    unresolvedVolume_(0),
+    unresolvedForce_(Zero)
 {
     // The water's pressure on the rock: a back pressure that is a number,
     // and a cavitation floor below it (a floor above it would push on the
@@ -83,6 +93,11 @@ Foam::fluidCoupling::fluidCoupling(const fvMesh& mesh, const dictionary& dict)
     }
 
     wordList fields({word("alphaSolid"), word("Usolid")});
+    if (unresolvedCells_ > 0)
+    {
+        fields.append(word("fragmentDrag"));
+        fields.append(word("fragmentDragSource"));
+    }
     if (massExchange_)
     {
         fields.append(word("solidInflow"));
@@ -257,6 +272,195 @@ void Foam::fluidCoupling::addFaceForce
 }
 
 
+void Foam::fluidCoupling::carryUnresolvedFragments
+(
+    fdem::solid& solid,
+    const volScalarField& p,
+    const volVectorField& U,
+    const scalar nu
+)
+{
+    nUnresolved_ = 0;
+    unresolvedVolume_ = 0;
+    unresolvedForce_ = Zero;
+    if (unresolvedCells_ <= 0)
+    {
+        return;
+    }
+    volScalarField& K = mesh_.lookupObjectRef<volScalarField>("fragmentDrag");
+    volVectorField& S =
+        mesh_.lookupObjectRef<volVectorField>("fragmentDragSource");
+    for (const label c : dragCells_)
+    {
+        K[c] = 0;
+        S[c] = Zero;
+    }
+    dragCells_.clear();
+
+    // The fragments change only when joints break
+    const label nCracks = label(solid.cracks().size());
+    if (nCracks != nCracksAtFragments_)
+    {
+        fragments_ = solid.fragments();
+        nCracksAtFragments_ = nCracks;
+    }
+    const fdem::fragmentInfo& f = fragments_;
+    if (f.nFragments < 2)
+    {
+        return;
+    }
+
+    const int dim = solid.dim();
+    const int nv = dim + 1;
+    const int nE = solid.nElements();
+    const scalar depth = dim == 2 ? mesh_.bounds().span().z() : 1;
+    const scalar pi = constant::mathematical::pi;
+    const scalar dt = mesh_.time().deltaTValue();
+    const fdem::solid::fragmentMotion motion = solid.motion(f);
+
+    // The fragments that have left the rock and are small for the mesh
+    std::vector<label> cellOf(f.nFragments, -1);
+    std::vector<scalar> diameter(f.nFragments, 0);
+    for (int i = 0; i < f.nFragments; ++i)
+    {
+        if (!f.detached[i] || !(motion.displacement[i] > motion.size[i]))
+        {
+            continue;
+        }
+        point c(motion.centroid[i][0], motion.centroid[i][1], motion.centroid[i][2]);
+        if (dim == 2)
+        {
+            c.z() = 0.5*(mesh_.bounds().min().z() + mesh_.bounds().max().z());
+        }
+        const label cell = findCell(c, -1);
+        if (cell < 0)
+        {
+            continue;
+        }
+        const scalar h =
+            dim == 2
+          ? Foam::sqrt(mesh_.V()[cell]/depth)
+          : Foam::cbrt(mesh_.V()[cell]);
+        const scalar d =
+            dim == 2
+          ? Foam::sqrt(4*f.volume[i]/pi)
+          : Foam::cbrt(6*f.volume[i]/pi);
+        if (d < unresolvedCells_*h)
+        {
+            cellOf[i] = cell;
+            diameter[i] = d;
+            ++nUnresolved_;
+            unresolvedVolume_ += f.volume[i];
+        }
+    }
+    unresolvedElement_.assign(nE, 0);
+    if (nUnresolved_ == 0)
+    {
+        return;
+    }
+
+    // Mass (with the added mass the detached fragments carry) and
+    // momentum of each
+    const std::vector<double>& mass = solid.mass();
+    const std::vector<double>& V = solid.elementVolume();
+    std::vector<scalar> m(f.nFragments, 0);
+    std::vector<vector> mv(f.nFragments, Zero);
+    for (int e = 0; e < nE; ++e)
+    {
+        const int i = f.elementFragment[e];
+        if (cellOf[i] < 0) continue;
+        unresolvedElement_[e] = 1;
+        const scalar added = addedMassCoeff_*rhoFluid_*V[e]/nv;
+        for (int k = 0; k < nv; ++k)
+        {
+            const int n = e*nv + k;
+            m[i] += mass[n] + added;
+            mv[i] +=
+                mass[n]*vector(solid.vx()[n], solid.vy()[n], solid.vz()[n]);
+        }
+    }
+
+    const volVectorField gradp(fvc::grad(p));
+    std::vector<vector> accel(f.nFragments, Zero);
+    for (int i = 0; i < f.nFragments; ++i)
+    {
+        const label c = cellOf[i];
+        if (c < 0) continue;
+
+        vector v = mv[i]/m[i];
+        vector w = U[c] - v;
+        if (dim == 2)
+        {
+            v.z() = 0;
+            w.z() = 0;
+        }
+        const scalar d = diameter[i];
+        const scalar speed = mag(w);
+        const scalar Re = nu > 0 ? speed*d/nu : GREAT;
+        scalar beta = 0;
+        if (dim == 2)
+        {
+            const scalar Cd = 1 + 10/Foam::cbrt(sqr(max(Re, SMALL)));
+            beta = 0.5*rhoFluid_*Cd*d*speed;
+        }
+        else if (Re < 1000)
+        {
+            // Schiller and Naumann, times |w|: Stokes' 3 pi mu d at Re -> 0
+            beta =
+                3*pi*rhoFluid_*nu*d*(1 + 0.15*Foam::pow(Re, 0.687));
+        }
+        else
+        {
+            beta = 0.5*rhoFluid_*0.44*0.25*pi*sqr(d)*speed;
+        }
+        const scalar betaEff =
+            beta*dt > SMALL*m[i]
+          ? m[i]/dt*(1 - Foam::exp(-beta*dt/m[i]))
+          : beta;
+        vector Fp = -rhoFluid_*f.volume[i]*gradp[c];
+        if (dim == 2)
+        {
+            Fp.z() = 0;
+        }
+        const vector F = Fp + betaEff*w;
+        accel[i] = F/m[i];
+        unresolvedForce_ += F;
+        fluidForce_ += F;
+        fluidForceUncavitated_ += F;
+
+        // The fluid's share, in the same cell: relaxed towards v at
+        // betaEff per its mass, and pushed back by the pressure-gradient
+        // force (spread over two rings of neighbours, and the velocity
+        // sampled there, the drag in still water fell from 0.43 to 0.26
+        // of a body's: the mean took in the piece's wake)
+        const scalar perMass = depth/(rhoFluid_*mesh_.V()[c]);
+        if (K[c] == 0 && S[c] == vector::zero)
+        {
+            dragCells_.push_back(c);
+        }
+        K[c] += betaEff*perMass;
+        S[c] += betaEff*perMass*v - perMass*Fp;
+    }
+
+    // Each node gets its share by its mass: the fragment accelerates as
+    // one (the drag's torque, of a piece this small, is left out)
+    for (int e = 0; e < nE; ++e)
+    {
+        if (!unresolvedElement_[e]) continue;
+        const int i = f.elementFragment[e];
+        const scalar added = addedMassCoeff_*rhoFluid_*V[e]/nv;
+        for (int k = 0; k < nv; ++k)
+        {
+            const int n = e*nv + k;
+            const vector Fn = (mass[n] + added)*accel[i];
+            solid.externalForceX()[n] += Fn.x();
+            solid.externalForceY()[n] += Fn.y();
+            solid.externalForceZ()[n] += Fn.z();
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::fluidCoupling::updateAddedMass
@@ -318,6 +522,12 @@ void Foam::fluidCoupling::applyFluidForces
         }
     }
 
+    carryUnresolvedFragments(solid, p, U, nu);
+    auto carried = [&](const int node)
+    {
+        return nUnresolved_ > 0 && unresolvedElement_[node/(solid.dim() + 1)];
+    };
+
     const int dim = solid.dim();
     const std::vector<std::array<int, 3>>& facets = solid.boundaryFacetNodes();
     const size_t nFaces = facets.size() + 2*solid.cracks().size();
@@ -330,6 +540,7 @@ void Foam::fluidCoupling::applyFluidForces
     // Outer surface
     for (int i = 0; i < int(facets.size()); ++i)
     {
+        if (carried(facets[i][0])) continue;
         const std::array<double, 3> S = solid.boundaryFacetAreaVector(i);
         addFaceForce
         (
@@ -355,6 +566,11 @@ void Foam::fluidCoupling::applyFluidForces
         {
             int nodes[3];
             for (int k = 0; k < dim; ++k) nodes[k] = jn[2*k + side];
+            if (carried(nodes[0]))
+            {
+                ++face;
+                continue;
+            }
 
             // Outward normal of this side's element: away from its
             // opposite vertex
@@ -406,24 +622,35 @@ bool Foam::fluidCoupling::mapSolid(const fdem::solid& solid, const bool force)
     if
     (
         !force && ++callsSinceMap_ < mapInterval_ && nCracks == nCracksAtMap_
+     && nUnresolved_ == nUnresolvedAtMap_
     )
     {
         return false;
     }
     callsSinceMap_ = 0;
     nCracksAtMap_ = nCracks;
+    nUnresolvedAtMap_ = nUnresolved_;
 
     const int dim = solid.dim();
     const int nv = dim + 1;
     const int nE = solid.nElements();
 
-    std::vector<double> points(size_t(nE)*nv*dim), velocities(points.size());
-    for (int e = 0; e < nE; ++e)
+    // The fragments carried as particles are not the immersed body's
+    int nMapped = nE;
+    if (nUnresolved_ > 0)
     {
+        nMapped = 0;
+        for (int e = 0; e < nE; ++e) nMapped += !unresolvedElement_[e];
+    }
+    std::vector<double> points(size_t(nMapped)*nv*dim), velocities(points.size());
+    for (int e = 0, m = 0; e < nE; ++e)
+    {
+        if (nUnresolved_ > 0 && unresolvedElement_[e]) continue;
+        const size_t me = size_t(m++);
         for (int k = 0; k < nv; ++k)
         {
             const int node = e*nv + k;
-            const size_t o = (size_t(e)*nv + k)*dim;
+            const size_t o = (me*nv + k)*dim;
             points[o] = solid.x()[node];
             points[o + 1] = solid.y()[node];
             velocities[o] = solid.vx()[node];
@@ -643,6 +870,27 @@ void Foam::fluidCoupling::writeState(fdem::stateWriter& ar) const
     }
     ar(inflow);
     ar(coeff);
+    // The carried fragments' drag of the fluid's next step
+    std::vector<label> dragCells(dragCells_);
+    std::vector<scalar> drag, dragSource;
+    if (unresolvedCells_ > 0)
+    {
+        const auto& K = mesh_.lookupObject<volScalarField>("fragmentDrag");
+        const auto& S =
+            mesh_.lookupObject<volVectorField>("fragmentDragSource");
+        for (const label c : dragCells_)
+        {
+            drag.push_back(K[c]);
+            for (direction d = 0; d < 3; ++d) dragSource.push_back(S[c][d]);
+        }
+    }
+    else
+    {
+        dragCells.clear();
+    }
+    ar(dragCells);
+    ar(drag);
+    ar(dragSource);
 }
 
 
@@ -652,6 +900,12 @@ void Foam::fluidCoupling::readState(fdem::stateReader& ar)
     std::vector<scalar> inflow, coeff;
     ar(inflow);
     ar(coeff);
+    std::vector<scalar> drag, dragSource;
+    ar(dragCells_);
+    ar(drag);
+    ar(dragSource);
+    ar.expect(drag.size(), dragCells_.size(), "fragment drag cells");
+    ar.expect(dragSource.size(), 3*dragCells_.size(), "fragment drag cells");
     const label nCells = mesh_.nCells();
     const auto outside = [nCells](const std::vector<label>& cells)
     {
@@ -669,7 +923,7 @@ void Foam::fluidCoupling::readState(fdem::stateReader& ar)
     if
     (
         outside(linkCell_) || outside(sinkCells_) || outside(owedCell)
-     || outside(sampled)
+     || outside(sampled) || outside(dragCells_)
     )
     {
         throw fdem::error
@@ -678,6 +932,28 @@ void Foam::fluidCoupling::readState(fdem::stateReader& ar)
                 "fluid mesh's ", nCells, ": written for another mesh (or "
                 "decomposition)")
         );
+    }
+    if (!dragCells_.empty())
+    {
+        if (unresolvedCells_ <= 0)
+        {
+            throw fdem::error
+            (
+                "the state holds the drag of fragments carried as particles,"
+                " and this run carries none (unresolvedCells 0): restart"
+                " with the settings it was written with"
+            );
+        }
+        auto& K = mesh_.lookupObjectRef<volScalarField>("fragmentDrag");
+        auto& S = mesh_.lookupObjectRef<volVectorField>("fragmentDragSource");
+        for (size_t q = 0; q < dragCells_.size(); ++q)
+        {
+            K.primitiveFieldRef()[dragCells_[q]] = drag[q];
+            for (direction d = 0; d < 3; ++d)
+            {
+                S.primitiveFieldRef()[dragCells_[q]][d] = dragSource[3*q + d];
+            }
+        }
     }
     if (inflow.empty())
     {

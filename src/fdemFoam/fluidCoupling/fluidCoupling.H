@@ -76,6 +76,38 @@ Description
     an incompressible fluid's start-up vortices reach tens of MPa of
     suction that real water cannot sustain.
 
+    4. Fragments the fluid mesh cannot resolve are carried as particles.
+       A detached fragment that has left the rock (moved more than its
+       size, the eroded ones) and whose equivalent diameter d (of a circle
+       in 2D, a sphere in 3D, of its volume V) is below unresolvedCells
+       fluid cells is taken out of alphaSolid and Usolid, its faces are
+       not sampled, and it gets the force of a particle in the fluid at
+       its centroid's cell c (Maxey and Riley's pressure-gradient and drag
+       terms), c the cell holding its centroid:
+
+           F = -rho_f V grad(p)_c + beta_eff (U_c - v),
+           beta = rho_f C_d A_p |U_c - v|/2,
+           beta_eff = (m/dt)(1 - exp(-beta dt/m)),
+
+       v its mass-mean velocity, m its mass with its added mass, A_p = d
+       (2D, per metre) or pi d^2/4, C_d = 1 + 10 Re^(-2/3) for a cylinder
+       (White 1991, 1 < Re < 2e5) or Schiller and Naumann's for a sphere
+       (24/Re (1 + 0.15 Re^0.687), 0.44 above Re 1000), Re = |U_c - v| d/nu;
+       beta_eff is the drag that relaxes v towards U_c over the fluid step
+       without overshoot, whatever beta dt/m. The fluid receives -F in
+       the cell (ibPimpleFoam: fragmentDrag, implicit in U in the drag
+       part). A piece of a cell or two drags its cell's water along and
+       feels less drag than a body in still water: 0.43 of it
+       (tests/cases/carriedFragment), the model's error.
+       Why: a piece of one or two fluid cells cannot be resolved by the
+       immersed body; resolved, it made the incompressible fluid answer
+       its motion with GPa in the cells around it and was thrown at 1e4
+       m/s (waterJet2D, a 0.04 mm^2 element 1 mm above the surface in the
+       jet at 245.4 us: the maxSpeed guard). The force the fragment
+       receives (with the fluid's velocity at the step's end) and the
+       force the fluid loses (with its velocity of the next step) differ
+       by beta_eff times the fluid's change of velocity over a step.
+
     Detached fragments carry an added mass C_a rho_f V (addedMassCoeff):
     with the fluid load lagged one step, a fragment lighter than about
     twice the water it displaces would otherwise gain energy every step
@@ -97,6 +129,7 @@ Usage
         U            | velocity field name                 | no       | U
         mapping      | solidToFluidMapping dictionary      | no       | { model exactOverlap; }
         fluidMassExchange | take the water that enters the rock from the fluid (a sink in its continuity) | no | yes
+        unresolvedCells | fragments that have left the rock with an equivalent diameter below this many fluid cells are carried as particles (0: every fragment resolved), >= 0 | no | 3
         mapInterval  | map every N-th step, and whenever joints broke since the last map (the mapping can cost more than the solid: rock moves microns per step) | no | 1
     \endtable
 
@@ -206,6 +239,25 @@ class fluidCoupling
         scalar waterToRock_;
         scalar waterTaken_;
 
+        //- Fragments that have left the rock and are smaller than this
+        //  many fluid cells are carried as particles (0: none)
+        scalar unresolvedCells_;
+
+        //- The fragments, at the crack count nCracksAtFragments_
+        fdem::fragmentInfo fragments_;
+        label nCracksAtFragments_;
+
+        //- Per element: of a fragment carried as a particle this step;
+        //  their count, volume and the fluid's force on them
+        std::vector<char> unresolvedElement_;
+        label nUnresolved_;
+        label nUnresolvedAtMap_;
+        scalar unresolvedVolume_;
+        vector unresolvedForce_;
+
+        //- The fluid cells given a fragment drag at the last step
+        std::vector<label> dragCells_;
+
         //- Steps until a face found outside the fluid (or dry: its sample
         //  point outside the mesh) is searched for again: failed searches
         //  are the costly ones
@@ -229,6 +281,17 @@ class fluidCoupling
             label& cell,
             label& skip,
             const bool load
+        );
+
+        //- The fragments carried as particles this step: mark their
+        //  elements, give them the fluid's force at their centroid, and
+        //  the fluid its reaction (fragmentDrag, fragmentDragSource)
+        void carryUnresolvedFragments
+        (
+            fdem::solid& solid,
+            const volScalarField& p,
+            const volVectorField& U,
+            const scalar nu
         );
 
         //- The state's list, one for both directions
@@ -295,6 +358,12 @@ public:
 
         //- Wetted faces at the last step
         label nWetted() const { return nWetted_; }
+
+        //- Fragments carried as particles at the last step, their volume
+        //  [m^3; m^2 in 2D] and the fluid's force on them [N; N/m in 2D]
+        label nUnresolved() const { return nUnresolved_; }
+        scalar unresolvedVolume() const { return unresolvedVolume_; }
+        const vector& unresolvedForce() const { return unresolvedForce_; }
 
         //- Total fluid force on the solid at the last step [N; N/m in 2D]
         const vector& fluidForce() const { return fluidForce_; }

@@ -1,0 +1,30 @@
+// A fixed plate (anchored) and a free 0.5 mm square piece 6 mm above it,
+// no joints between them: the piece is a detached fragment from the start
+h = 1e-3;
+Point(1) = {-0.01, 0, 0, h};
+Point(2) = { 0.01, 0, 0, h};
+Point(3) = { 0.01, 0.002, 0, h};
+Point(4) = {-0.01, 0.002, 0, h};
+Line(1) = {1, 2};
+Line(2) = {2, 3};
+Line(3) = {3, 4};
+Line(4) = {4, 1};
+Curve Loop(1) = {1, 2, 3, 4};
+Plane Surface(1) = {1};
+a = 0.00025;
+Point(11) = {-a, 0.008 - a, 0, 2*a};
+Point(12) = { a, 0.008 - a, 0, 2*a};
+Point(13) = { a, 0.008 + a, 0, 2*a};
+Point(14) = {-a, 0.008 + a, 0, 2*a};
+Line(11) = {11, 12};
+Line(12) = {12, 13};
+Line(13) = {13, 14};
+Line(14) = {14, 11};
+Curve Loop(2) = {11, 12, 13, 14};
+Plane Surface(2) = {2};
+Transfinite Curve{11, 12, 13, 14} = 2;
+Transfinite Surface{2};
+Physical Curve("bottom") = {1};
+Physical Curve("pieceEdge") = {11, 12, 13, 14};
+Physical Surface("plate") = {1};
+Physical Surface("piece") = {2};
