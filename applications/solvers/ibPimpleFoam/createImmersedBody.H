@@ -129,7 +129,7 @@ IOdictionary immersedBodyProperties
 fdemProperties::checkEntries
 (
     immersedBodyProperties,
-    {"penaltyFactor", "log", "rhoRef"}
+    {"penaltyFactor", "log", "rhoRef", "cavitation"}
 );
 
 // sigma_hat deltaT: 1 is the report's sigma_hat = rho_f/deltaT

@@ -75,6 +75,22 @@ Description
     (2D: per metre), logged every step with its pressure part
         F_p = -rho_f sum_c alpha_s grad(p) V_c.
 
+    Cavitation (immersedBodyProperties cavitation yes; createCavitation.H,
+    cavitationPEqn.H, updateVapour.H): where p falls below the water's
+    vapour pressure p_v (the coupled fdemSolid's minPressure against its
+    backPressure), continuity takes a volume source, vapour,
+
+        div(phi) = C (p_v - p),   C = 1e4 rAU/h^2,
+
+    implicit in p, so that the pressure there stays near p_v whatever
+    volume the flow cannot give; where vapour is and p > p_v it condenses
+    at the same rate, at most the vapour the cell holds (alphaVapour, its
+    volume per cell volume, written with the fields). The vapour is not
+    carried by the flow (it forms and condenses where it is): a
+    homogeneous, local model, enough for a gap or crack that opens faster
+    than water can reach it (tests/cases/cavitation), not for a
+    cavitating jet's cloud.
+
     Fragments too small for the fluid mesh (fdemSolid's unresolvedCells,
     Foam::fluidCoupling) are carried as particles, not immersed bodies:
     the fluid receives the reaction of their drag and pressure-gradient
@@ -104,6 +120,7 @@ Usage
         Property      | Description                         | Required | Default
         penaltyFactor | lambda = sigma_hat dt/rho_f, > 0; 1 is the report's; larger for large steps to steady state | no | 1
         log           | log force and div(u_hat) each step  | no       | true
+        cavitation    | the water cavitates below the coupled fdemSolid's minPressure (needs one) | no | no
     \endtable
 
     The coupling updates the fields each step through the registry:
@@ -163,6 +180,7 @@ int main(int argc, char *argv[])
     #include "CourantNo.H"
     #include "setInitialDeltaTUnlessRestart.H"
     #include "createFdemSolid.H"
+    #include "createCavitation.H"
 
     turbulence->validate();
 

@@ -56,3 +56,16 @@ if (immersedBodyInflow && immersedBodyLog)
         << " m^3/s), net inflow through the boundary = " << boundaryInflow
         << " m^3/s" << endl;
 }
+
+if (cavitation && immersedBodyLog)
+{
+    const scalarField& a = alphaVapour.primitiveField();
+    label nVapour = 0;
+    forAll(a, i)
+    {
+        nVapour += (a[i] > 0);
+    }
+    Info<< "cavitation: vapour volume = " << gSum(a*mesh.V())
+        << " m^3 in " << returnReduce(nVapour, sumOp<label>())
+        << " cells, max alphaVapour = " << gMax(a) << endl;
+}

@@ -43,10 +43,13 @@ while (pimple.correctNonOrthogonal())
     );
 
     #include "immersedBodyPEqn.H"
+    #include "cavitationPEqn.H"
 
     pEqn.setReference(pRefCell, pRefValue);
 
     pEqn.solve(mesh.solver(p.select(pimple.finalInnerIter())));
+
+    #include "updateVapour.H"
 
     if (pimple.finalNonOrthogonalIter())
     {

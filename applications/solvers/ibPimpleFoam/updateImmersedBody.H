@@ -22,3 +22,9 @@ immersedBodyInflow =
 // particles (fragmentDrag, set by fdemSolid at the end of the last step)?
 // Without them the momentum equation is the one above.
 immersedFragments = (gMax(fragmentDrag.primitiveField()) > 0);
+
+// The vapour at the step's start (createCavitation.H)
+if (cavitation)
+{
+    alphaVapour0 = alphaVapour();
+}

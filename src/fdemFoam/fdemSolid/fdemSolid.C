@@ -536,6 +536,7 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
     {
         const fvMesh& mesh = *fluidMesh;
         coupling_->mapSolid(*solid_, true);
+        coupling_->checkGeometry(properties_->meshFile());
         warnUnresolvedCracks(mesh);
         readCouplingScheme(dict);
         const auto& m = coupling_->lastMap();

@@ -360,6 +360,18 @@ public:
         //  its PIMPLE loop (couplingScheme strong)
         bool stronglyCoupled() const { return strong_ && bool(coupling_); }
 
+        //- Whether it is coupled to the fluid
+        bool coupled() const { return bool(coupling_); }
+
+        //- The water's vapour pressure on the solver's kinematic scale,
+        //  (minPressure - backPressure)/rho_f [m^2/s^2] (coupled only):
+        //  the one cavitation floor of the solid's load and of the
+        //  fluid's cavitation (ibPimpleFoam)
+        scalar kinematicVapourPressure() const
+        {
+            return coupling_->kinematicVapourPressure();
+        }
+
         //- One coupling iteration (ibPimpleFoam, coupleImmersedBody.H):
         //  the fluid force on the solid now, Aitken-relaxed against the
         //  one applied last; the solid advanced again from the step's

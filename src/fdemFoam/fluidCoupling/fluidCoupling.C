@@ -8,6 +8,7 @@
 #include "immersedBodyForce.H"
 #include "poreFlow.H"
 
+#include <algorithm>
 #include <cmath>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -272,6 +273,15 @@ void Foam::fluidCoupling::addFaceForce
 }
 
 
+void Foam::fluidCoupling::addDragCell(const label c)
+{
+    if (dragCellSet_.insert(c))
+    {
+        dragCells_.push_back(c);
+    }
+}
+
+
 void Foam::fluidCoupling::carryUnresolvedFragments
 (
     fdem::solid& solid,
@@ -296,6 +306,7 @@ void Foam::fluidCoupling::carryUnresolvedFragments
         S[c] = Zero;
     }
     dragCells_.clear();
+    dragCellSet_.clear();
 
     // The fragments change only when joints break
     const label nCracks = label(solid.cracks().size());
@@ -381,6 +392,8 @@ void Foam::fluidCoupling::carryUnresolvedFragments
     }
 
     const volVectorField gradp(fvc::grad(p));
+    const volScalarField& alpha =
+        mesh_.lookupObject<volScalarField>("alphaSolid");
     std::vector<vector> accel(f.nFragments, Zero);
     for (int i = 0; i < f.nFragments; ++i)
     {
@@ -393,6 +406,37 @@ void Foam::fluidCoupling::carryUnresolvedFragments
         {
             v.z() = 0;
             w.z() = 0;
+        }
+
+        // The fluid it meets: sampled four cells upstream of it, where the
+        // water comes from relative to it. The water of its own cell is
+        // the water its drag drags along: sampled there, a piece thrown
+        // through still water felt 0.24 of a body's drag, sampled four
+        // cells upstream 0.42 (tests/cases/carriedFragment: the momentum
+        // its drag gives the water spreads ahead of it)
+        label up = c;
+        if (mag(w) > VSMALL)
+        {
+            const scalar h =
+                dim == 2
+              ? Foam::sqrt(mesh_.V()[c]/depth)
+              : Foam::cbrt(mesh_.V()[c]);
+            point x
+            (
+                motion.centroid[i][0], motion.centroid[i][1],
+                dim == 2 ? mesh_.C()[c].z() : motion.centroid[i][2]
+            );
+            x -= 4*h*w/mag(w);
+            const label found = findCell(x, c);
+            if (found >= 0 && alpha[found] < 0.5)
+            {
+                up = found;
+                w = U[up] - v;
+                if (dim == 2)
+                {
+                    w.z() = 0;
+                }
+            }
         }
         const scalar d = diameter[i];
         const scalar speed = mag(w);
@@ -417,7 +461,7 @@ void Foam::fluidCoupling::carryUnresolvedFragments
             beta*dt > SMALL*m[i]
           ? m[i]/dt*(1 - Foam::exp(-beta*dt/m[i]))
           : beta;
-        vector Fp = -rhoFluid_*f.volume[i]*gradp[c];
+        vector Fp = -rhoFluid_*f.volume[i]*gradp[up];
         if (dim == 2)
         {
             Fp.z() = 0;
@@ -428,18 +472,46 @@ void Foam::fluidCoupling::carryUnresolvedFragments
         fluidForce_ += F;
         fluidForceUncavitated_ += F;
 
-        // The fluid's share, in the same cell: relaxed towards v at
-        // betaEff per its mass, and pushed back by the pressure-gradient
-        // force (spread over two rings of neighbours, and the velocity
-        // sampled there, the drag in still water fell from 0.43 to 0.26
-        // of a body's: the mean took in the piece's wake)
+        // The fluid's share of the drag, in the centroid's cell: relaxed
+        // towards v at betaEff per its mass (spread over two rings of
+        // neighbours, and the velocity sampled there, the drag in still
+        // water was 0.26 of a body's: the mean took in the piece's wake)
         const scalar perMass = depth/(rhoFluid_*mesh_.V()[c]);
-        if (K[c] == 0 && S[c] == vector::zero)
-        {
-            dragCells_.push_back(c);
-        }
+        addDragCell(c);
         K[c] += betaEff*perMass;
-        S[c] += betaEff*perMass*v - perMass*Fp;
+        // (implicit about the cell's own velocity: the fluid loses the
+        // fragment's drag, betaEff (U_up - v), to the cell's change of
+        // velocity over the step)
+        S[c] += betaEff*perMass*(v + U[up] - U[c]);
+
+        // The reaction of the pressure-gradient force, V_f grad(p) per
+        // fluid volume, over the cell and rings of neighbours holding
+        // four times the fragment's volume: given to one cell smaller
+        // than the fragment it would push that cell's water up the
+        // pressure gradient (a fluid fraction 1 - V_f/V_c below zero)
+        std::vector<label> kernel(1, c);
+        scalar Vk = mesh_.V()[c];
+        for (label from = 0; Vk < 4*f.volume[i]*depth && from < label(kernel.size());)
+        {
+            const label to = label(kernel.size());
+            for (label j = from; j < to; ++j)
+            {
+                for (const label nbr : mesh_.cellCells()[kernel[j]])
+                {
+                    if (std::find(kernel.begin(), kernel.end(), nbr) == kernel.end())
+                    {
+                        kernel.push_back(nbr);
+                        Vk += mesh_.V()[nbr];
+                    }
+                }
+            }
+            from = to;
+        }
+        for (const label j : kernel)
+        {
+            addDragCell(j);
+            S[j] -= depth/(rhoFluid_*Vk)*Fp;
+        }
     }
 
     // Each node gets its share by its mass: the fragment accelerates as
@@ -610,6 +682,83 @@ void Foam::fluidCoupling::applyFluidForces
                 skip_[face], load
             );
             ++face;
+        }
+    }
+}
+
+
+void Foam::fluidCoupling::checkGeometry(const fileName& meshName) const
+{
+    // A solid partly outside the fluid mesh gets no fluid load and gives
+    // no alphaSolid there: a misplaced rock runs with only a mapping
+    // error number to show for it
+    const solidToFluidMapping::mappingStatistics& m = lastMap_;
+    constexpr scalar outsideAllowed = 0.01;
+    if (m.solidVolume > 0 && m.mappedVolume < (1 - outsideAllowed)*m.solidVolume)
+    {
+        FatalErrorInFunction
+            << "the solid of " << meshName << " lies partly outside the"
+            << " fluid mesh: of its volume " << m.solidVolume << " m^3 "
+            << m.mappedVolume << " maps onto fluid cells ("
+            << 100*(1 - m.mappedVolume/m.solidVolume) << " % outside); the"
+            << " fluid mesh spans " << mesh_.bounds() << "; allowed: a solid"
+            << " within the fluid mesh (at most "
+            << 100*outsideAllowed << " % of it outside): move the rock or"
+            << " enlarge the fluid mesh" << exit(FatalError);
+    }
+
+    // A solid in the cells an inflow enters by blocks it (a rock through
+    // the nozzle's exit plane): the jet would be forced to the solid's
+    // velocity at its own inlet
+    const surfaceScalarField* phiPtr =
+        mesh_.findObject<surfaceScalarField>("phi");
+    if (!phiPtr)
+    {
+        return;
+    }
+    const volScalarField& alpha =
+        mesh_.lookupObject<volScalarField>("alphaSolid");
+    const volVectorField& U = mesh_.lookupObject<volVectorField>(UName_);
+    forAll(mesh_.boundary(), patchi)
+    {
+        // Inlets: a fixed velocity that brings fluid in (an open boundary
+        // the water may enter by, inletOutlet and the like, is not one)
+        const fvPatch& pp = mesh_.boundary()[patchi];
+        if (pp.coupled() || !U.boundaryField()[patchi].fixesValue())
+        {
+            continue;
+        }
+        const scalarField& pf = phiPtr->boundaryField()[patchi];
+        const labelUList& cells = pp.faceCells();
+        label nInflow = 0, nCovered = 0;
+        scalar alphaMax = 0;
+        forAll(pf, facei)
+        {
+            if (!(pf[facei] < 0))
+            {
+                continue;
+            }
+            ++nInflow;
+            const scalar a = alpha[cells[facei]];
+            if (a > 1e-3)
+            {
+                ++nCovered;
+                alphaMax = max(alphaMax, a);
+            }
+        }
+        reduce(nInflow, sumOp<label>());
+        reduce(nCovered, sumOp<label>());
+        reduce(alphaMax, maxOp<scalar>());
+        if (nCovered > 0)
+        {
+            FatalErrorInFunction
+                << "the solid of " << meshName << " covers the inflow of"
+                << " patch '" << pp.name() << "': " << nCovered << " of its "
+                << nInflow << " inflow faces have solid in their cell"
+                << " (alphaSolid up to " << alphaMax << "); allowed: a solid"
+                << " clear of every inlet (fixed velocity, alphaSolid below"
+                << " 1e-3 next to each inflow face): move the rock away from"
+                << " the inlet" << exit(FatalError);
         }
     }
 }
@@ -904,6 +1053,8 @@ void Foam::fluidCoupling::readState(fdem::stateReader& ar)
     ar(dragCells_);
     ar(drag);
     ar(dragSource);
+    dragCellSet_.clear();
+    for (const label c : dragCells_) dragCellSet_.insert(c);
     ar.expect(drag.size(), dragCells_.size(), "fragment drag cells");
     ar.expect(dragSource.size(), 3*dragCells_.size(), "fragment drag cells");
     const label nCells = mesh_.nCells();

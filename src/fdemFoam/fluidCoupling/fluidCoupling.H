@@ -81,24 +81,30 @@ Description
        size, the eroded ones) and whose equivalent diameter d (of a circle
        in 2D, a sphere in 3D, of its volume V) is below unresolvedCells
        fluid cells is taken out of alphaSolid and Usolid, its faces are
-       not sampled, and it gets the force of a particle in the fluid at
-       its centroid's cell c (Maxey and Riley's pressure-gradient and drag
-       terms), c the cell holding its centroid:
+       not sampled, and it gets the force of a particle in the fluid
+       (Maxey and Riley's pressure-gradient and drag terms), taken in the
+       cell u four fluid cells upstream of its centroid (against the
+       water's velocity relative to it; the centroid's cell c where that
+       is out of the water):
 
-           F = -rho_f V grad(p)_c + beta_eff (U_c - v),
-           beta = rho_f C_d A_p |U_c - v|/2,
+           F = -rho_f V grad(p)_u + beta_eff (U_u - v),
+           beta = rho_f C_d A_p |U_u - v|/2,
            beta_eff = (m/dt)(1 - exp(-beta dt/m)),
 
        v its mass-mean velocity, m its mass with its added mass, A_p = d
        (2D, per metre) or pi d^2/4, C_d = 1 + 10 Re^(-2/3) for a cylinder
        (White 1991, 1 < Re < 2e5) or Schiller and Naumann's for a sphere
-       (24/Re (1 + 0.15 Re^0.687), 0.44 above Re 1000), Re = |U_c - v| d/nu;
-       beta_eff is the drag that relaxes v towards U_c over the fluid step
-       without overshoot, whatever beta dt/m. The fluid receives -F in
-       the cell (ibPimpleFoam: fragmentDrag, implicit in U in the drag
-       part). A piece of a cell or two drags its cell's water along and
-       feels less drag than a body in still water: 0.43 of it
-       (tests/cases/carriedFragment), the model's error.
+       (24/Re (1 + 0.15 Re^0.687), 0.44 above Re 1000), Re = |U_u - v| d/nu;
+       beta_eff is the drag that relaxes v towards U_u over the fluid step
+       without overshoot, whatever beta dt/m. The fluid receives -F
+       (ibPimpleFoam: fragmentDrag, fragmentDragSource): the drag's part
+       in the cell c, implicit in its velocity; the pressure-gradient part
+       over c and rings of neighbours holding four times the fragment's
+       volume (in one cell smaller than the fragment it would push that
+       cell's water up the pressure gradient: a fluid fraction below 0).
+       The model's error: the water its drag sets moving reaches ahead of
+       it, and a piece thrown through still water feels 0.42 of a body's
+       drag (tests/cases/carriedFragment; its own cell's water: 0.24).
        Why: a piece of one or two fluid cells cannot be resolved by the
        immersed body; resolved, it made the incompressible fluid answer
        its motion with GPa in the cells around it and was thrown at 1e4
@@ -255,8 +261,10 @@ class fluidCoupling
         scalar unresolvedVolume_;
         vector unresolvedForce_;
 
-        //- The fluid cells given a fragment drag at the last step
+        //- The fluid cells given a fragment drag at the last step (in
+        //  order, and as a set)
         std::vector<label> dragCells_;
+        labelHashSet dragCellSet_;
 
         //- Steps until a face found outside the fluid (or dry: its sample
         //  point outside the mesh) is searched for again: failed searches
@@ -294,6 +302,9 @@ class fluidCoupling
             const scalar nu
         );
 
+        //- Count cell c among the cells given a fragment drag
+        void addDragCell(const label c);
+
         //- The state's list, one for both directions
         template<class Archive>
         void transferState(Archive& ar);
@@ -325,6 +336,14 @@ public:
             const fdem::fragmentInfo& fragments
         ) const;
 
+        //- At the start, after the first mapping: refuse a solid that is
+        //  not inside the fluid mesh (more than 1 % of its volume maps
+        //  onto no fluid cell) or that covers an inlet (solid in a cell
+        //  next to a face of fixed velocity the fluid enters by): a
+        //  FatalError with
+        //  the numbers. meshName: the solid's mesh file, for the message
+        void checkGeometry(const fileName& meshName) const;
+
         //- Map the solid onto alphaSolid and Usolid (step 2), if due or
         //  forced; returns whether it mapped
         bool mapSolid(const fdem::solid& solid, const bool force = false);
@@ -348,6 +367,13 @@ public:
         //- Water that entered the rock through the wetted faces, and
         //  water the fluid gave, since the start [m^3; m^2 in 2D]
         scalar waterToRock() const { return waterToRock_; }
+
+        //- The cavitation floor on the fluid's kinematic pressure scale,
+        //  (minPressure - backPressure)/rho_f [m^2/s^2]
+        scalar kinematicVapourPressure() const
+        {
+            return (minPressure_ - backPressure_)/rhoFluid_;
+        }
         scalar waterTaken() const { return waterTaken_; }
 
         //- Statistics of the last mapping

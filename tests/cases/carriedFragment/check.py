@@ -21,7 +21,7 @@ Checks:
   seen, k_eff = (1/w1 - 1/w0)/(t1 - t0) over the carried phase, against
   the law's mean k over the same speeds, between 0.15 and 1 (the body's
   law is the ceiling in still water: the water the piece's own drag sets
-  moving around it lowers its relative speed; measured 0.43, the known
+  moving around it lowers its relative speed; measured 0.42, the known
   error of a particle the size of a cell, in the README);
 - resolvedKeepsIt: with unresolvedCells 0 it stays in the immersed body
   to the end (no row carried, mapped volume 2.0125e-8 within 1e-4,

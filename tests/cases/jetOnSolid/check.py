@@ -33,6 +33,10 @@ Checks:
   with OpenFOAM's own (the file, the entry's line, "word 'nan'");
 - missingSolidStops: an fdemSolid that cannot be built (its properties
   file missing) stops ibPimpleFoam with a FatalError naming it;
+- outsideRefused, inInletRefused: the plate moved 40 mm in x (half of it
+  outside the fluid mesh) or up through the inlet's exit plane stops at
+  the start with a FatalError naming the share outside or the patch,
+  and what is allowed;
 - restartRefused: a start from a write time (startFrom latestTime) whose
   solid state (<time>/fdemSolid/state) is missing is refused with a
   FatalIOError naming the time and the missing file.
@@ -99,4 +103,10 @@ c.refused('missingSolidStops', os.path.join(run, 'noSolid'), 'log.ibPimpleFoam',
 c.refused('restartRefused', os.path.join(run, 'restart'), 'log.ibPimpleFoam',
           ('start time', "'startFrom'", 'fdemSolid/state', 'is missing',
            'allowed: a start at time 0'), 'FOAM FATAL IO ERROR')
+c.refused('outsideRefused', os.path.join(run, 'outside'), 'log.ibPimpleFoam',
+          ('lies partly outside the fluid mesh', '% outside',
+           'allowed: a solid within the fluid mesh'))
+c.refused('inInletRefused', os.path.join(run, 'inInlet'), 'log.ibPimpleFoam',
+          ("covers the inflow of patch 'inlet'", 'inflow faces',
+           'allowed: a solid clear of every inlet'))
 c.exit()
