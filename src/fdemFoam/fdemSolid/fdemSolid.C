@@ -686,7 +686,10 @@ void Foam::functionObjects::fdemSolid::stopDiverged(const std::string& where)
         << nl << "    The results up to here are written (postProcessing/"
         << name() << ", VTK/" << name() << ".pvd). Coupled runs: a very"
         << " negative minPressure lets the water pull loosened fragments"
-        << " without bound, which the explicit coupling cannot follow."
+        << " without bound, which the explicit coupling cannot follow; in"
+        << " the fragmentation phase the water of an opening crater pulls"
+        << " so too unless it cavitates (immersedBodyProperties cavitation"
+        << " yes; see tutorials/ibPimpleFoam/waterJet2D/README.md)."
         << exit(FatalError);
 }
 
