@@ -328,6 +328,9 @@ public:
         //  water's, moving with the fragment) is booked as external work
         void setAddedMass(const std::vector<double>& m);
 
+        //- The added mass per node of setAddedMass (empty: none)
+        const std::vector<double>& addedMass() const { return addedMass_; }
+
 
     // External (fluid) forces: added every step, kept until cleared
 
@@ -414,6 +417,14 @@ public:
             std::vector<std::array<double, 3>> centroid;
             std::vector<double> displacement;
             std::vector<double> size;
+
+            //- Whether fragment i has left the rock: detached, and moved
+            //  more than its size (the eroded fragments; the rule of
+            //  fdem::leftFragments too)
+            bool hasLeft(const fragmentInfo& f, const int i) const
+            {
+                return f.detached[i] && displacement[i] > size[i];
+            }
         };
         fragmentMotion motion(const fragmentInfo& f) const;
 

@@ -191,7 +191,7 @@ Foam::functionObjects::fdemSolid::erodedVolume() const
     const fdem::solid::fragmentMotion m = solid_->motion(f);
     for (int i = 0; i < f.nFragments; ++i)
     {
-        if (!f.detached[i] || !(m.displacement[i] > m.size[i])) continue;
+        if (!m.hasLeft(f, i)) continue;
         v[0] += f.volume[i];
         if (coupling_ && !coupling_->inFluidDomain(m.centroid[i], solid_->dim()))
         {

@@ -334,7 +334,7 @@ void Foam::fluidCoupling::carryUnresolvedFragments
     std::vector<scalar> diameter(f.nFragments, 0);
     for (int i = 0; i < f.nFragments; ++i)
     {
-        if (!f.detached[i] || !(motion.displacement[i] > motion.size[i]))
+        if (!motion.hasLeft(f, i))
         {
             continue;
         }
@@ -370,10 +370,14 @@ void Foam::fluidCoupling::carryUnresolvedFragments
         return;
     }
 
-    // Mass (with the added mass the detached fragments carry) and
-    // momentum of each
+    // Mass (with the added mass the detached fragments carry, as the
+    // solid's velocity update takes it) and momentum of each
     const std::vector<double>& mass = solid.mass();
-    const std::vector<double>& V = solid.elementVolume();
+    const std::vector<double>& addedMass = solid.addedMass();
+    auto massOf = [&](const int n)
+    {
+        return mass[n] + (addedMass.empty() ? 0 : addedMass[n]);
+    };
     std::vector<scalar> m(f.nFragments, 0);
     std::vector<vector> mv(f.nFragments, Zero);
     for (int e = 0; e < nE; ++e)
@@ -381,11 +385,10 @@ void Foam::fluidCoupling::carryUnresolvedFragments
         const int i = f.elementFragment[e];
         if (cellOf[i] < 0) continue;
         unresolvedElement_[e] = 1;
-        const scalar added = addedMassCoeff_*rhoFluid_*V[e]/nv;
         for (int k = 0; k < nv; ++k)
         {
             const int n = e*nv + k;
-            m[i] += mass[n] + added;
+            m[i] += massOf(n);
             mv[i] +=
                 mass[n]*vector(solid.vx()[n], solid.vy()[n], solid.vz()[n]);
         }
@@ -520,11 +523,10 @@ void Foam::fluidCoupling::carryUnresolvedFragments
     {
         if (!unresolvedElement_[e]) continue;
         const int i = f.elementFragment[e];
-        const scalar added = addedMassCoeff_*rhoFluid_*V[e]/nv;
         for (int k = 0; k < nv; ++k)
         {
             const int n = e*nv + k;
-            const vector Fn = (mass[n] + added)*accel[i];
+            const vector Fn = massOf(n)*accel[i];
             solid.externalForceX()[n] += Fn.x();
             solid.externalForceY()[n] += Fn.y();
             solid.externalForceZ()[n] += Fn.z();
