@@ -410,7 +410,8 @@ void Foam::fdemProperties::readSettings()
     meshFile_.expand();
     if (!meshFile_.isAbsolute())
     {
-        meshFile_ = time().path()/meshFile_;
+        // (in parallel the case's, not the processor directory's)
+        meshFile_ = time().globalPath()/meshFile_;
     }
     if (!isFile(meshFile_))
     {

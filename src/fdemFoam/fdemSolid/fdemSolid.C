@@ -423,7 +423,10 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
             << "solid's state to restart from, " << restartFile
             << ", is missing (fdemSolid writes it at the case's write times);"
             << " allowed: a start at time 0 or at a write time with the"
-            << " solid's state" << exit(FatalIOError);
+            << " solid's state (a run in parallel wrote it into"
+            << " processor*/<time>/: restart that one decomposed, with the"
+            << " same decomposition; reconstructPar does not carry it)"
+            << exit(FatalIOError);
     }
 
     readThreads(dict);
@@ -503,7 +506,10 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
 
     vtk_.reset
     (
-        new solidVtkOutput(time_.path(), name(), properties_->vtkAscii())
+        new solidVtkOutput
+        (
+            time_.globalPath(), name(), properties_->vtkAscii()
+        )
     );
 
     // Coupled when the application has a fluid mesh (ibPimpleFoam); the
@@ -541,7 +547,13 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
         readCouplingScheme(dict);
         const auto& m = coupling_->lastMap();
         Info<< type() << ' ' << name() << ": coupled to the fluid mesh ("
-            << mesh.nCells() << " cells); solid volume " << m.solidVolume
+            << returnReduce(mesh.nCells(), sumOp<label>()) << " cells";
+        if (Pstream::parRun())
+        {
+            Info<< " on " << Pstream::nProcs() << " processors, the solid"
+                << " on each";
+        }
+        Info<< "); solid volume " << m.solidVolume
             << " mapped with relative error " << m.relativeError() << nl
             << endl;
         if (writeToFile())
@@ -876,6 +888,9 @@ bool Foam::functionObjects::fdemSolid::execute()
         clockTime timer;
         coupling_->mapInflow(*solid_);
         forcesWall_ += timer.timeIncrement();
+        // (each processor's cells took their own part)
+        const scalar waterTaken =
+            returnReduce(coupling_->waterTaken(), sumOp<scalar>());
         if (couplingFile_.valid())
         {
             const auto& m = coupling_->lastMap();
@@ -887,7 +902,7 @@ bool Foam::functionObjects::fdemSolid::execute()
                 << m.mappedVolume << tab << m.relativeError() << tab
                 << (advanced ? iteration_ : 1) << tab
                 << (advanced ? lastResidual_ : 0) << tab
-                << coupling_->waterToRock() << tab << coupling_->waterTaken();
+                << coupling_->waterToRock() << tab << waterTaken;
             const vector& Fu = coupling_->fluidForceUncavitated();
             c   << tab << Fu.x() << tab << Fu.y() << tab << Fu.z() << endl;
         }
@@ -966,6 +981,15 @@ void Foam::functionObjects::fdemSolid::readThreads(const dictionary& dict)
         Info<< type() << ' ' << name() << ": "
             << fdem::threadCount::threads() << " threads (OMP_NUM_THREADS)"
             << endl;
+        return;
+    }
+    // In parallel each processor advances its copy of the solid: one
+    // thread each, the processors have the cores
+    if (Pstream::parRun())
+    {
+        fdem::threadCount::setThreads(1);
+        Info<< type() << ' ' << name() << ": 1 thread per processor"
+            << " (parallel run; threads N sets more)" << endl;
         return;
     }
     threadCount_.reset(new fdem::threadCount(5));

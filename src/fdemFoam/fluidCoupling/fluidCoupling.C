@@ -48,6 +48,8 @@ Foam::fluidCoupling::fluidCoupling(const fvMesh& mesh, const dictionary& dict)
     unresolvedVolume_(0),
     unresolvedForce_(Zero)
 {
+    localBounds_ = boundBox(mesh_.points(), false);
+
     // The water's pressure on the rock: a back pressure that is a number,
     // and a cavitation floor below it (a floor above it would push on the
     // rock with more than the water around it ever does)
@@ -92,6 +94,12 @@ Foam::fluidCoupling::fluidCoupling(const fvMesh& mesh, const dictionary& dict)
             << dict.name() << ": allowed an integer >= 1"
             << exit(FatalIOError);
     }
+
+    // The mesh's search structures, made now on every processor: their
+    // first use builds them with a parallel exchange (the tet base
+    // points), which one processor searching alone would wait on forever
+    (void)mesh_.tetBasePtIs();
+    (void)mesh_.cellTree();
 
     wordList fields({word("alphaSolid"), word("Usolid")});
     if (unresolvedCells_ > 0)
@@ -142,7 +150,7 @@ Foam::label Foam::fluidCoupling::findCell
     // Elsewhere: the mesh octree (CELL_TETS), not FACE_PLANES' linear
     // search over all cells, which the dry faces (on symmetry planes, out
     // of the fluid mesh) paid every recheck
-    if (!mesh_.bounds().contains(p))
+    if (!localBounds_.contains(p))
     {
         return -1;
     }
@@ -150,125 +158,199 @@ Foam::label Foam::fluidCoupling::findCell
 }
 
 
-void Foam::fluidCoupling::addFaceForce
+void Foam::fluidCoupling::sumOverProcessors(std::vector<scalar>& v)
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    scalarList l(label(v.size()));
+    std::copy(v.begin(), v.end(), l.begin());
+    Pstream::listCombineGather(l, plusEqOp<scalar>());
+    Pstream::listCombineScatter(l);
+    std::copy(l.begin(), l.end(), v.begin());
+}
+
+
+void Foam::fluidCoupling::loadFaces
 (
     fdem::solid& solid,
-    const int* nodes,
-    const vector& S,
+    const std::vector<fluidFace>& faces,
     const volScalarField& p,
     const volTensorField& gradU,
     const volScalarField& alpha,
-    const scalar nu,
-    label& cell,
-    label& skip,
-    const bool load
+    const scalar nu
 )
 {
     // Outside the fluid mesh last time: look again only now and then
     constexpr label recheckInterval = 20;
-    if (skip > 0)
-    {
-        --skip;
-        return;
-    }
-
     const int dim = solid.dim();
-    const scalar A = mag(S);
-    if (A < VSMALL)
-    {
-        return;
-    }
-    const vector n = S/A;
+    const label nFaces = label(faces.size());
 
-    point c(Zero);
-    for (int k = 0; k < dim; ++k)
+    // The faces' centres and normals; the faces searched this step
+    std::vector<point> centre(nFaces, Zero);
+    std::vector<vector> normal(nFaces, Zero);
+    std::vector<char> searched(nFaces, 0);
+    for (label f = 0; f < nFaces; ++f)
     {
-        c += point(solid.x()[nodes[k]], solid.y()[nodes[k]], solid.z()[nodes[k]]);
-    }
-    c /= dim;
-
-    // The solid's z is 0 in 2D: sample on the fluid mesh's mid-plane
-    if (dim == 2)
-    {
-        c.z() = 0.5*(mesh_.bounds().min().z() + mesh_.bounds().max().z());
-    }
-
-    // Half a fluid cell outside the face: the fluid side of the interface
-    const label faceCell = findCell(c, cell);
-    if (faceCell < 0)
-    {
-        cell = -1;
-        skip = recheckInterval;
-        return;
-    }
-    const scalar h =
-        dim == 2
-      ? Foam::sqrt(mesh_.V()[faceCell]/(mesh_.bounds().span().z()))
-      : Foam::cbrt(mesh_.V()[faceCell]);
-    const label sampleCell = findCell(c + 0.5*h*n, faceCell);
-    cell = faceCell;
-    if (sampleCell < 0)
-    {
-        skip = recheckInterval;
-        return;
-    }
-    if (alpha[sampleCell] >= 0.5)
-    {
-        return;
-    }
-    // A gap the fluid does not resolve (solid again within two cells of
-    // the face: a crack opening between fragments) is not the fluid's:
-    // its pressure there is the incompressible constraint of the
-    // fragments' motion (measured: 0.3-1.3 GPa in a cell of alphaSolid
-    // 0.48, 1 mm deep, the fragmentation phase of waterJet2D), not water
-    // the jet brings; the crack's water is the crack flow's
-    const label beyond = findCell(c + 1.5*h*n, sampleCell);
-    if (beyond >= 0 && alpha[beyond] >= 0.5)
-    {
-        return;
-    }
-
-    const scalar pAbs =
-        max(rhoFluid_*p[sampleCell] + backPressure_, minPressure_);
-
-    // The water pressure of the face: the boundary condition of the flow
-    // in the rock's pores and cracks, whose water comes from this cell
-    solid.addWetted(nodes, dim, pAbs);
-    if (massExchange_ && solid.flowPtr())
-    {
-        wettedCell_.push_back(sampleCell);
+        const fluidFace& face = faces[f];
+        label& skip = skip_[face.index];
+        if (skip > 0)
+        {
+            --skip;
+            continue;
+        }
+        const scalar A = mag(face.S);
+        if (A < VSMALL)
+        {
+            continue;
+        }
+        searched[f] = 1;
+        normal[f] = face.S/A;
+        point& c = centre[f];
         for (int k = 0; k < dim; ++k)
         {
-            wettedPoints_.push_back(solid.nodePoint(nodes[k]));
+            const int n = face.nodes[k];
+            c += point(solid.x()[n], solid.y()[n], solid.z()[n]);
+        }
+        c /= dim;
+        // The solid's z is 0 in 2D: sample on the fluid mesh's mid-plane
+        if (dim == 2)
+        {
+            c.z() = 0.5*(mesh_.bounds().min().z() + mesh_.bounds().max().z());
         }
     }
-    if (!load)
-    {
-        return;
-    }
 
-    // The fluid's stress at the face: pressure and viscous stress (the
-    // momentum flux through the sample surface is left out: along a wall
-    // jet it is balanced by the flux along the thin layer below it, which
-    // the sample does not see)
-    const tensor& G = gradU[sampleCell];
-    vector t = -pAbs*n + rhoFluid_*nu*((G + G.T()) & n);
-    if (dim == 2)
+    // 1. The size of the fluid cell holding each face's centre: how far
+    //    out the fluid side of the interface is
+    std::vector<scalar> size(2*nFaces, 0);
+    for (label f = 0; f < nFaces; ++f)
     {
-        t.z() = 0;
+        if (!searched[f]) continue;
+        label& cell = sampleCell_[faces[f].index];
+        cell = findCell(centre[f], cell);
+        if (cell >= 0)
+        {
+            size[2*f] = 1;
+            size[2*f + 1] =
+                dim == 2
+              ? Foam::sqrt(mesh_.V()[cell]/(mesh_.bounds().span().z()))
+              : Foam::cbrt(mesh_.V()[cell]);
+        }
     }
-    const vector F = t*A;
-    fluidForce_ += F;
-    ++nWetted_;
-    // The same with the suction the floor clipped given back
-    fluidForceUncavitated_ +=
-        F + (pAbs - rhoFluid_*p[sampleCell] - backPressure_)*A*n;
+    sumOverProcessors(size);
 
-    for (int k = 0; k < dim; ++k)
+    // 2. The fluid half a cell outside the face (count, alphaSolid, p and
+    //    the viscous traction), and whether there is solid again a cell
+    //    further out (count, alphaSolid)
+    constexpr int nSampled = 8;
+    std::vector<scalar> sample(nSampled*nFaces, 0);
+    std::vector<label> sampleCell(nFaces, -1);
+    for (label f = 0; f < nFaces; ++f)
     {
-        solid.externalForceX()[nodes[k]] += F.x()/dim;
-        solid.externalForceY()[nodes[k]] += F.y()/dim;
-        solid.externalForceZ()[nodes[k]] += F.z()/dim;
+        if (!searched[f] || !(size[2*f] > 0)) continue;
+        const scalar h = size[2*f + 1]/size[2*f];
+        const vector& n = normal[f];
+        const label s = findCell(centre[f] + 0.5*h*n, sampleCell_[faces[f].index]);
+        scalar* out = &sample[nSampled*f];
+        if (s >= 0)
+        {
+            sampleCell[f] = s;
+            const tensor& G = gradU[s];
+            const vector viscous = rhoFluid_*nu*((G + G.T()) & n);
+            out[0] = 1;
+            out[1] = alpha[s];
+            out[2] = p[s];
+            out[3] = viscous.x();
+            out[4] = viscous.y();
+            out[5] = viscous.z();
+        }
+        // (in parallel the point beyond may be on this processor when the
+        // sample is not)
+        if (Pstream::parRun() || (s >= 0 && alpha[s] < 0.5))
+        {
+            const label b = findCell(centre[f] + 1.5*h*n, s);
+            if (b >= 0)
+            {
+                out[6] = 1;
+                out[7] = alpha[b];
+            }
+        }
+    }
+    sumOverProcessors(sample);
+
+    // 3. The loads, the same on every processor
+    for (label f = 0; f < nFaces; ++f)
+    {
+        if (!searched[f]) continue;
+        const fluidFace& face = faces[f];
+        const scalar* in = &sample[nSampled*f];
+        if (!(size[2*f] > 0) || !(in[0] > 0))
+        {
+            skip_[face.index] = recheckInterval;
+            continue;
+        }
+        // (a point on a face between two processors' cells: their mean)
+        const scalar nS = in[0];
+        if (in[1]/nS >= 0.5)
+        {
+            continue;
+        }
+        // A gap the fluid does not resolve (solid again within two cells
+        // of the face: a crack opening between fragments) is not the
+        // fluid's: its pressure there is the incompressible constraint of
+        // the fragments' motion (measured: 0.3-1.3 GPa in a cell of
+        // alphaSolid 0.48, 1 mm deep, the fragmentation phase of
+        // waterJet2D), not water the jet brings; the crack's water is the
+        // crack flow's
+        if (in[6] > 0 && in[7]/in[6] >= 0.5)
+        {
+            continue;
+        }
+        const scalar pSample = in[2]/nS;
+        const scalar pAbs = max(rhoFluid_*pSample + backPressure_, minPressure_);
+
+        // The water pressure of the face: the boundary condition of the
+        // flow in the rock's pores and cracks, whose water comes from this
+        // cell (-1: another processor's)
+        solid.addWetted(face.nodes, dim, pAbs);
+        if (massExchange_ && solid.flowPtr())
+        {
+            wettedCell_.push_back(sampleCell[f]);
+            for (int k = 0; k < dim; ++k)
+            {
+                wettedPoints_.push_back(solid.nodePoint(face.nodes[k]));
+            }
+        }
+        if (!face.load)
+        {
+            continue;
+        }
+
+        // The fluid's stress at the face: pressure and viscous stress (the
+        // momentum flux through the sample surface is left out: along a
+        // wall jet it is balanced by the flux along the thin layer below
+        // it, which the sample does not see)
+        const vector& n = normal[f];
+        vector t = -pAbs*n + vector(in[3], in[4], in[5])/nS;
+        if (dim == 2)
+        {
+            t.z() = 0;
+        }
+        const scalar A = mag(face.S);
+        const vector F = t*A;
+        fluidForce_ += F;
+        ++nWetted_;
+        // The same with the suction the floor clipped given back
+        fluidForceUncavitated_ +=
+            F + (pAbs - rhoFluid_*pSample - backPressure_)*A*n;
+
+        for (int k = 0; k < dim; ++k)
+        {
+            solid.externalForceX()[face.nodes[k]] += F.x()/dim;
+            solid.externalForceY()[face.nodes[k]] += F.y()/dim;
+            solid.externalForceZ()[face.nodes[k]] += F.z()/dim;
+        }
     }
 }
 
@@ -329,37 +411,67 @@ void Foam::fluidCoupling::carryUnresolvedFragments
     const scalar dt = mesh_.time().deltaTValue();
     const fdem::solid::fragmentMotion motion = solid.motion(f);
 
-    // The fragments that have left the rock and are small for the mesh
+    // The fragments that have left the rock, and at each one's centroid
+    // the fluid cell's size and velocity (count, h, U; in parallel from
+    // the processor holding the centroid)
+    const scalar zMid = 0.5*(mesh_.bounds().min().z() + mesh_.bounds().max().z());
+    auto centroidOf = [&](const int i)
+    {
+        return point
+        (
+            motion.centroid[i][0], motion.centroid[i][1],
+            dim == 2 ? zMid : motion.centroid[i][2]
+        );
+    };
+    constexpr int nAtCentroid = 5;
     std::vector<label> cellOf(f.nFragments, -1);
-    std::vector<scalar> diameter(f.nFragments, 0);
+    std::vector<scalar> atCentroid(nAtCentroid*f.nFragments, 0);
     for (int i = 0; i < f.nFragments; ++i)
     {
         if (!motion.hasLeft(f, i))
         {
             continue;
         }
-        point c(motion.centroid[i][0], motion.centroid[i][1], motion.centroid[i][2]);
-        if (dim == 2)
-        {
-            c.z() = 0.5*(mesh_.bounds().min().z() + mesh_.bounds().max().z());
-        }
-        const label cell = findCell(c, -1);
+        const label cell = findCell(centroidOf(i), -1);
         if (cell < 0)
         {
             continue;
         }
-        const scalar h =
+        cellOf[i] = cell;
+        scalar* out = &atCentroid[nAtCentroid*i];
+        out[0] = 1;
+        out[1] =
             dim == 2
           ? Foam::sqrt(mesh_.V()[cell]/depth)
           : Foam::cbrt(mesh_.V()[cell]);
+        out[2] = U[cell].x();
+        out[3] = U[cell].y();
+        out[4] = U[cell].z();
+    }
+    sumOverProcessors(atCentroid);
+
+    // Those small for the mesh
+    std::vector<char> carried(f.nFragments, 0);
+    std::vector<scalar> diameter(f.nFragments, 0), cellSize(f.nFragments, 0);
+    std::vector<vector> Uc(f.nFragments, Zero);
+    for (int i = 0; i < f.nFragments; ++i)
+    {
+        const scalar* in = &atCentroid[nAtCentroid*i];
+        if (!(in[0] > 0))
+        {
+            continue;
+        }
+        const scalar h = in[1]/in[0];
         const scalar d =
             dim == 2
           ? Foam::sqrt(4*f.volume[i]/pi)
           : Foam::cbrt(6*f.volume[i]/pi);
         if (d < unresolvedCells_*h)
         {
-            cellOf[i] = cell;
+            carried[i] = 1;
             diameter[i] = d;
+            cellSize[i] = h;
+            Uc[i] = vector(in[2], in[3], in[4])/in[0];
             ++nUnresolved_;
             unresolvedVolume_ += f.volume[i];
         }
@@ -383,7 +495,7 @@ void Foam::fluidCoupling::carryUnresolvedFragments
     for (int e = 0; e < nE; ++e)
     {
         const int i = f.elementFragment[e];
-        if (cellOf[i] < 0) continue;
+        if (!carried[i]) continue;
         unresolvedElement_[e] = 1;
         for (int k = 0; k < nv; ++k)
         {
@@ -397,49 +509,74 @@ void Foam::fluidCoupling::carryUnresolvedFragments
     const volVectorField gradp(fvc::grad(p));
     const volScalarField& alpha =
         mesh_.lookupObject<volScalarField>("alphaSolid");
-    std::vector<vector> accel(f.nFragments, Zero);
+
+    // The fluid it meets: sampled four cells upstream of it, where the
+    // water comes from relative to it. The water of its own cell is the
+    // water its drag drags along: sampled there, a piece thrown through
+    // still water felt 0.24 of a body's drag, sampled four cells upstream
+    // 0.42 (tests/cases/carriedFragment: the momentum its drag gives the
+    // water spreads ahead of it). Per fragment: upstream (count,
+    // alphaSolid, U, grad p), and grad p at the centroid (count, grad p)
+    constexpr int nUpstream = 12;
+    std::vector<scalar> upstream(nUpstream*f.nFragments, 0);
+    std::vector<vector> velocity(f.nFragments, Zero);
     for (int i = 0; i < f.nFragments; ++i)
     {
-        const label c = cellOf[i];
-        if (c < 0) continue;
-
+        if (!carried[i]) continue;
         vector v = mv[i]/m[i];
-        vector w = U[c] - v;
+        vector w = Uc[i] - v;
         if (dim == 2)
         {
             v.z() = 0;
             w.z() = 0;
         }
-
-        // The fluid it meets: sampled four cells upstream of it, where the
-        // water comes from relative to it. The water of its own cell is
-        // the water its drag drags along: sampled there, a piece thrown
-        // through still water felt 0.24 of a body's drag, sampled four
-        // cells upstream 0.42 (tests/cases/carriedFragment: the momentum
-        // its drag gives the water spreads ahead of it)
-        label up = c;
+        velocity[i] = v;
+        scalar* out = &upstream[nUpstream*i];
+        const label c = cellOf[i];
+        if (c >= 0)
+        {
+            out[8] = 1;
+            out[9] = gradp[c].x();
+            out[10] = gradp[c].y();
+            out[11] = gradp[c].z();
+        }
         if (mag(w) > VSMALL)
         {
-            const scalar h =
-                dim == 2
-              ? Foam::sqrt(mesh_.V()[c]/depth)
-              : Foam::cbrt(mesh_.V()[c]);
-            point x
-            (
-                motion.centroid[i][0], motion.centroid[i][1],
-                dim == 2 ? mesh_.C()[c].z() : motion.centroid[i][2]
-            );
-            x -= 4*h*w/mag(w);
-            const label found = findCell(x, c);
-            if (found >= 0 && alpha[found] < 0.5)
+            const point x = centroidOf(i) - 4*cellSize[i]*w/mag(w);
+            const label up = findCell(x, c);
+            if (up >= 0)
             {
-                up = found;
-                w = U[up] - v;
-                if (dim == 2)
-                {
-                    w.z() = 0;
-                }
+                out[0] = 1;
+                out[1] = alpha[up];
+                out[2] = U[up].x();
+                out[3] = U[up].y();
+                out[4] = U[up].z();
+                out[5] = gradp[up].x();
+                out[6] = gradp[up].y();
+                out[7] = gradp[up].z();
             }
+        }
+    }
+    sumOverProcessors(upstream);
+
+    std::vector<vector> accel(f.nFragments, Zero);
+    for (int i = 0; i < f.nFragments; ++i)
+    {
+        if (!carried[i]) continue;
+        const scalar* in = &upstream[nUpstream*i];
+        const vector& v = velocity[i];
+        // Upstream where that is in the water, else the centroid's cell
+        vector Uup = Uc[i];
+        vector gradpUp = vector(in[9], in[10], in[11])/in[8];
+        if (in[0] > 0 && in[1]/in[0] < 0.5)
+        {
+            Uup = vector(in[2], in[3], in[4])/in[0];
+            gradpUp = vector(in[5], in[6], in[7])/in[0];
+        }
+        vector w = Uup - v;
+        if (dim == 2)
+        {
+            w.z() = 0;
         }
         const scalar d = diameter[i];
         const scalar speed = mag(w);
@@ -464,7 +601,7 @@ void Foam::fluidCoupling::carryUnresolvedFragments
             beta*dt > SMALL*m[i]
           ? m[i]/dt*(1 - Foam::exp(-beta*dt/m[i]))
           : beta;
-        vector Fp = -rhoFluid_*f.volume[i]*gradp[up];
+        vector Fp = -rhoFluid_*f.volume[i]*gradpUp;
         if (dim == 2)
         {
             Fp.z() = 0;
@@ -474,6 +611,13 @@ void Foam::fluidCoupling::carryUnresolvedFragments
         unresolvedForce_ += F;
         fluidForce_ += F;
         fluidForceUncavitated_ += F;
+
+        // The fluid's reaction, on the processor holding the centroid
+        const label c = cellOf[i];
+        if (c < 0)
+        {
+            continue;
+        }
 
         // The fluid's share of the drag, in the centroid's cell: relaxed
         // towards v at betaEff per its mass (spread over two rings of
@@ -485,13 +629,15 @@ void Foam::fluidCoupling::carryUnresolvedFragments
         // (implicit about the cell's own velocity: the fluid loses the
         // fragment's drag, betaEff (U_up - v), to the cell's change of
         // velocity over the step)
-        S[c] += betaEff*perMass*(v + U[up] - U[c]);
+        S[c] += betaEff*perMass*(v + Uup - Uc[i]);
 
         // The reaction of the pressure-gradient force, V_f grad(p) per
         // fluid volume, over the cell and rings of neighbours holding
         // four times the fragment's volume: given to one cell smaller
         // than the fragment it would push that cell's water up the
-        // pressure gradient (a fluid fraction 1 - V_f/V_c below zero)
+        // pressure gradient (a fluid fraction 1 - V_f/V_c below zero).
+        // (In parallel the rings end at the processor's boundary: the
+        // same force over fewer cells)
         std::vector<label> kernel(1, c);
         scalar Vk = mesh_.V()[c];
         for (label from = 0; Vk < 4*f.volume[i]*depth && from < label(kernel.size());)
@@ -612,15 +758,18 @@ void Foam::fluidCoupling::applyFluidForces
     }
 
     // Outer surface
+    std::vector<fluidFace> faces;
+    faces.reserve(nFaces);
     for (int i = 0; i < int(facets.size()); ++i)
     {
         if (carried(facets[i][0])) continue;
         const std::array<double, 3> S = solid.boundaryFacetAreaVector(i);
-        addFaceForce
-        (
-            solid, facets[i].data(), vector(S[0], S[1], S[2]),
-            p, gradU, alpha, nu, sampleCell_[i], skip_[i], true
-        );
+        fluidFace f;
+        std::copy(facets[i].begin(), facets[i].end(), f.nodes);
+        f.S = vector(S[0], S[1], S[2]);
+        f.load = true;
+        f.index = i;
+        faces.push_back(f);
     }
 
     // Both faces of every broken joint: a crack the fluid may enter. The
@@ -638,7 +787,7 @@ void Foam::fluidCoupling::applyFluidForces
         const std::array<int, 6> jn = solid.jointNodes(cr.joint);
         for (int side = 0; side < 2; ++side)
         {
-            int nodes[3];
+            int nodes[3] = {-1, -1, -1};
             for (int k = 0; k < dim; ++k) nodes[k] = jn[2*k + side];
             if (carried(nodes[0]))
             {
@@ -678,14 +827,17 @@ void Foam::fluidCoupling::applyFluidForces
             {
                 S = -S;
             }
-            addFaceForce
-            (
-                solid, nodes, S, p, gradU, alpha, nu, sampleCell_[face],
-                skip_[face], load
-            );
+            fluidFace f;
+            std::copy(nodes, nodes + 3, f.nodes);
+            f.S = S;
+            f.load = load;
+            f.index = face;
+            faces.push_back(f);
             ++face;
         }
     }
+
+    loadFaces(solid, faces, p, gradU, alpha, nu);
 }
 
 
@@ -873,8 +1025,12 @@ void Foam::fluidCoupling::mapInflow(fdem::solid& solid)
             const int i = advancedPoints_[f*dim + k];
             volume += exchanged[i]/nFaces[i];
         }
+        // (the cell of another processor: it owes it there)
         const label c = advancedCell_[f];
-        owed_[c] += volume*depth/V[c];
+        if (c >= 0)
+        {
+            owed_[c] += volume*depth/V[c];
+        }
         waterToRock_ += volume;
     }
     flow->clearExchanged();
@@ -901,6 +1057,10 @@ void Foam::fluidCoupling::mapInflow(fdem::solid& solid)
     for (size_t f = 0; f < advancedCell_.size(); ++f)
     {
         const label c = advancedCell_[f];
+        if (c < 0)
+        {
+            continue;
+        }
         for (int k = 0; k < dim; ++k)
         {
             const int i = advancedPoints_[f*dim + k];
@@ -1001,6 +1161,44 @@ void Foam::fluidCoupling::transferState(Archive& ar)
     ar(skip_);
     ar(callsSinceMap_);
     ar(nCracksAtMap_);
+
+    // The cell labels are this processor's: the same mesh and
+    // decomposition only (the count and the sum of the cell centres tell
+    // another decomposition of as many cells)
+    label nProcs = Pstream::nProcs();
+    label proc = Pstream::myProcNo();
+    label nCells = mesh_.nCells();
+    const vector sumC = sum(mesh_.C().primitiveField());
+    std::array<double, 3> centres{{sumC.x(), sumC.y(), sumC.z()}};
+    const label here[3] = {nProcs, proc, nCells};
+    const std::array<double, 3> hereCentres(centres);
+    ar.section("fluidMesh");
+    ar(nProcs);
+    ar(proc);
+    ar(nCells);
+    ar(centres);
+    const scalar tol = 1e-9*max(nCells, label(1))*mag(mesh_.bounds().span());
+    bool sameCells = true;
+    for (int d = 0; d < 3; ++d)
+    {
+        sameCells = sameCells && mag(centres[d] - hereCentres[d]) <= tol;
+    }
+    if
+    (
+        nProcs != here[0] || proc != here[1] || nCells != here[2]
+     || !sameCells
+    )
+    {
+        throw fdem::error
+        (
+            fdem::msg("the fluid coupling's state was written by processor ",
+                proc, " of ", nProcs, " with ", nCells, " fluid cells",
+                sameCells ? "" : " (other cells: their centres differ)",
+                "; this is processor ", here[1], " of ", here[0], " with ",
+                here[2], ": restart with the mesh and decomposition it was"
+                " written with")
+        );
+    }
 }
 
 

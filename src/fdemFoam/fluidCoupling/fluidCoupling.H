@@ -114,6 +114,17 @@ Description
        force the fluid loses (with its velocity of the next step) differ
        by beta_eff times the fluid's change of velocity over a step.
 
+    5. In parallel (the fluid decomposed, every processor with the whole
+       solid): each processor maps the solid onto its own cells; a face's
+       or a carried fragment's fluid is sampled by the processor whose
+       cells hold the sample point, and the samples are summed over the
+       processors before any is used, so every processor's solid gets the
+       same load, bit for bit, and the serial run's (a point on a face
+       between two processors' cells: their mean). The water the rock
+       takes leaves the cells of the processor that holds them; a carried
+       fragment's reaction is spread over rings of cells that end at the
+       processor's boundary (the same force over fewer cells: measured,
+       1.3e-4 in the piece's path, tests/cases/parallelCoupled).
     Detached fragments carry an added mass C_a rho_f V (addedMassCoeff):
     with the fluid load lagged one step, a fragment lighter than about
     twice the water it displaces would otherwise gain energy every step
@@ -266,6 +277,10 @@ class fluidCoupling
         std::vector<label> dragCells_;
         labelHashSet dragCellSet_;
 
+        //- This processor's part of the fluid mesh: its bounds (the
+        //  mesh's own bounds() are the whole mesh's)
+        boundBox localBounds_;
+
         //- Steps until a face found outside the fluid (or dry: its sample
         //  point outside the mesh) is searched for again: failed searches
         //  are the costly ones
@@ -274,22 +289,37 @@ class fluidCoupling
 
     // Private Member Functions
 
-        //- Add the traction on one face to the solid's external forces
-        //  (if load) and report its water pressure to the solid's flow:
-        //  nodes (dim of them), outward area vector S
-        void addFaceForce
+        //- A face of the solid the fluid may load: its nodes (dim of
+        //  them), outward area vector, whether its traction loads the
+        //  solid (else its water pressure is only the flow's boundary
+        //  condition), and its place in sampleCell_ and skip_
+        struct fluidFace
+        {
+            int nodes[3];
+            vector S;
+            bool load;
+            label index;
+        };
+
+        //- Sample the fluid half a cell outside each face, add the
+        //  traction to the solid's external forces and report the water
+        //  pressure to the solid's flow. In parallel each processor
+        //  samples the points in its part of the fluid mesh and the
+        //  samples are summed over the processors: every processor's copy
+        //  of the solid gets the same load, the serial run's
+        void loadFaces
         (
             fdem::solid& solid,
-            const int* nodes,
-            const vector& S,
+            const std::vector<fluidFace>& faces,
             const volScalarField& p,
             const volTensorField& gradU,
             const volScalarField& alpha,
-            const scalar nu,
-            label& cell,
-            label& skip,
-            const bool load
+            const scalar nu
         );
+
+        //- Sum over the processors, in place (what one processor sampled
+        //  and the others left zero comes out the same to the bit on all)
+        static void sumOverProcessors(std::vector<scalar>& v);
 
         //- The fragments carried as particles this step: mark their
         //  elements, give them the fluid's force at their centroid, and
@@ -310,7 +340,8 @@ class fluidCoupling
         void transferState(Archive& ar);
 
         //- The cell holding p: the cached one, one of its neighbours, or
-        //  a search of the mesh; -1 outside the mesh
+        //  a search of the mesh; -1 outside the mesh (in parallel: outside
+        //  this processor's part of it)
         label findCell(const point& p, const label cached) const;
 
 
@@ -359,13 +390,15 @@ public:
 
         //- The exchange's state for a restart: the links and sinks of the
         //  fluid's next step, the debts, the face searches' caches and
-        //  the mapping's schedule (cell labels of this fluid mesh: a
-        //  serial restart)
+        //  the mapping's schedule (cell labels of this processor's fluid
+        //  mesh: a restart with the same decomposition; another one is
+        //  refused)
         void writeState(fdem::stateWriter& ar) const;
         void readState(fdem::stateReader& ar);
 
         //- Water that entered the rock through the wetted faces, and
-        //  water the fluid gave, since the start [m^3; m^2 in 2D]
+        //  water the fluid gave (in parallel: this processor's cells;
+        //  sum it over the processors), since the start [m^3; m^2 in 2D]
         scalar waterToRock() const { return waterToRock_; }
 
         //- The cavitation floor on the fluid's kinematic pressure scale,

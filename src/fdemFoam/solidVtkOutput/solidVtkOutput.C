@@ -5,6 +5,7 @@
 #include "solidVtkOutput.H"
 #include "poreFlow.H"
 #include "OSspecific.H"
+#include "Pstream.H"
 #include "vtkWriter.H"
 #include <algorithm>
 
@@ -37,6 +38,14 @@ Foam::fileName Foam::solidVtkOutput::write
     const scalar time
 )
 {
+    const fileName file = dir_/(name_ + "_" + Foam::name(nWritten_) + ".vtu");
+    ++nWritten_;
+    frameTimes_.push_back(time);
+    // Every processor holds the whole solid: the master writes it
+    if (!Pstream::master())
+    {
+        return file;
+    }
     mkDir(dir_);
 
     const int nNodes = solid.nNodes();
@@ -147,11 +156,8 @@ Foam::fileName Foam::solidVtkOutput::write
         vtk.addCellData("wetCrack", wet);
     }
 
-    const fileName file = dir_/(name_ + "_" + Foam::name(nWritten_) + ".vtu");
     series_->write(vtk, time, file);
-    writeCracks(solid, time);
-    ++nWritten_;
-    frameTimes_.push_back(time);
+    writeCracks(solid, time, nWritten_ - 1);
     return file;
 }
 
@@ -160,6 +166,12 @@ void Foam::solidVtkOutput::restart(const std::vector<double>& times)
 {
     // The files of the earlier run that are there (a case copied without
     // its VTK folder lists none); the numbering goes on after them all
+    frameTimes_ = times;
+    nWritten_ = label(times.size());
+    if (!Pstream::master())
+    {
+        return;
+    }
     mkDir(dir_);
     mkDir(dir_ + "Cracks");
     for (size_t i = 0; i < times.size(); ++i)
@@ -170,15 +182,14 @@ void Foam::solidVtkOutput::restart(const std::vector<double>& times)
         if (isFile(solidFile)) series_->add(times[i], solidFile);
         if (isFile(crackFile)) crackSeries_->add(times[i], crackFile);
     }
-    frameTimes_ = times;
-    nWritten_ = label(times.size());
 }
 
 
 Foam::fileName Foam::solidVtkOutput::writeCracks
 (
     const fdem::solid& solid,
-    const scalar time
+    const scalar time,
+    const label frame
 )
 {
     const fileName dir(dir_ + "Cracks");
@@ -227,7 +238,7 @@ Foam::fileName Foam::solidVtkOutput::writeCracks
     vtk.addCellData("interGrain", interGrain);
 
     const fileName file =
-        dir/(name_ + "Cracks_" + Foam::name(nWritten_) + ".vtu");
+        dir/(name_ + "Cracks_" + Foam::name(frame) + ".vtu");
     crackSeries_->write(vtk, time, file);
     return file;
 }

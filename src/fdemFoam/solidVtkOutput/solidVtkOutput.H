@@ -24,6 +24,8 @@ Description
     VTK/<name>Cracks.pvd: one line (2D) or triangle (3D) per broken joint,
     on its first side's current nodes, with cell data mode (1 tensile,
     2 shear, 3 mixed), time [s] of breaking and interGrain (0 or 1).
+    In parallel every processor holds the whole solid: the master writes
+    it, into the case's VTK/ (caseDir: the global case).
 
 SourceFiles
     solidVtkOutput.C
@@ -87,8 +89,14 @@ public:
         //- Write the solid at its current state; returns the file written
         fileName write(const fdem::solid& solid, const scalar time);
 
-        //- Write the broken joints; returns the file written
-        fileName writeCracks(const fdem::solid& solid, const scalar time);
+        //- Write the broken joints as frame number frame; returns the
+        //  file written
+        fileName writeCracks
+        (
+            const fdem::solid& solid,
+            const scalar time,
+            const label frame
+        );
 
         //- Times of the files written so far
         const std::vector<double>& frameTimes() const { return frameTimes_; }

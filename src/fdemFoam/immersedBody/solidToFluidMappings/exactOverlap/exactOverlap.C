@@ -9,6 +9,7 @@
 #include "treeBoundBox.H"
 #include "boundBox.H"
 #include "cpuTime.H"
+#include "processorPolyPatch.H"
 #include "addToRunTimeSelectionTable.H"
 #include "simplexClip.H"
 #include "fdemProperties.H"
@@ -150,6 +151,12 @@ Foam::solidToFluidMappings::exactOverlap::exactOverlap
 :
     solidToFluidMapping(typeName, mesh, dict),
     walk_(true),
+    planeStart_(),
+    planes_(),
+    localBb_(),
+    occupied_(),
+    nBins_{1, 1, 1},
+    binSize_{1, 1, 1},
     remapDisplacement_
     (
         fdemProperties::getAboveOrDefault
@@ -160,9 +167,6 @@ Foam::solidToFluidMappings::exactOverlap::exactOverlap
     elementPieces_(),
     clippedPoints_(),
     clippedMeasure_(),
-    planeStart_(),
-    planes_(),
-    localBb_(),
     seedCell_(),
     geometryTimeIndex_(-1),
     firstMap_(true)
@@ -187,6 +191,39 @@ Foam::solidToFluidMappings::exactOverlap::exactOverlap
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+bool Foam::solidToFluidMappings::exactOverlap::touchesCells
+(
+    const double bbMin[3],
+    const double bbMax[3],
+    const int dim
+) const
+{
+    label lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    for (int d = 0; d < dim; ++d)
+    {
+        const scalar a = (bbMin[d] - localBb_.min()[d])/binSize_[d];
+        const scalar b = (bbMax[d] - localBb_.min()[d])/binSize_[d];
+        if (b < 0 || a > nBins_[d])
+        {
+            return false;
+        }
+        lo[d] = max(label(0), label(a));
+        hi[d] = min(nBins_[d] - 1, label(b));
+    }
+    for (label k = lo[2]; k <= hi[2]; ++k)
+    {
+        for (label j = lo[1]; j <= hi[1]; ++j)
+        {
+            for (label i = lo[0]; i <= hi[0]; ++i)
+            {
+                if (occupied_[(k*nBins_[1] + j)*nBins_[0] + i]) return true;
+            }
+        }
+    }
+    return false;
+}
+
+
 void Foam::solidToFluidMappings::exactOverlap::updateGeometry() const
 {
     if
@@ -208,6 +245,19 @@ void Foam::solidToFluidMappings::exactOverlap::updateGeometry() const
     const labelList& nei = mesh_.faceNeighbour();
     const label nInternal = mesh_.nInternalFaces();
     const cellList& cells = mesh_.cells();
+
+    // Boundary faces to another processor's part of the mesh
+    boolList onProcessor(mesh_.nFaces() - nInternal, false);
+    for (const polyPatch& pp : mesh_.boundaryMesh())
+    {
+        if (isA<processorPolyPatch>(pp))
+        {
+            for (label i = 0; i < pp.size(); ++i)
+            {
+                onProcessor[pp.start() + i - nInternal] = true;
+            }
+        }
+    }
 
     planeStart_.assign(nCells + 1, 0);
     planes_.clear();
@@ -243,7 +293,7 @@ void Foam::solidToFluidMappings::exactOverlap::updateGeometry() const
             p.nbr =
                 facei < nInternal
               ? (own[facei] == celli ? nei[facei] : own[facei])
-              : -1;
+              : (onProcessor[facei - nInternal] ? -2 : -1);
             planes_.push_back(p);
         }
     }
@@ -253,8 +303,53 @@ void Foam::solidToFluidMappings::exactOverlap::updateGeometry() const
     seedCell_.clear();
     elementPieces_.clear();
 
-    // This processor's part of the mesh
+    // This processor's part of the mesh, and where in it the cells are:
+    // some four bins a cell
     localBb_ = boundBox(mesh_.points(), false);
+    {
+        const int K = twoD ? 2 : 3;
+        const vector span = localBb_.span();
+        scalar measure = 1;
+        for (int d = 0; d < K; ++d) measure *= max(span[d], VSMALL);
+        const scalar nTarget = min(4.0*max(nCells, label(1)), 4e6);
+        const scalar side = Foam::pow(measure/nTarget, 1.0/K);
+        label nAll = 1;
+        for (int d = 0; d < 3; ++d)
+        {
+            nBins_[d] =
+                d < K ? max(label(1), min(label(4096), label(span[d]/side + 0.5))) : 1;
+            binSize_[d] = max(span[d], VSMALL)/nBins_[d];
+            nAll *= nBins_[d];
+        }
+        occupied_.assign(nAll, 0);
+        const pointField& pts = mesh_.points();
+        const labelListList& cp = mesh_.cellPoints();
+        forAll(cells, celli)
+        {
+            label lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+            for (int d = 0; d < K; ++d)
+            {
+                scalar a = GREAT, b = -GREAT;
+                for (const label pointi : cp[celli])
+                {
+                    a = min(a, pts[pointi][d]);
+                    b = max(b, pts[pointi][d]);
+                }
+                lo[d] = max(label(0), label((a - localBb_.min()[d])/binSize_[d]) - 1);
+                hi[d] = min(nBins_[d] - 1, label((b - localBb_.min()[d])/binSize_[d]) + 1);
+            }
+            for (label k = lo[2]; k <= hi[2]; ++k)
+            {
+                for (label j = lo[1]; j <= hi[1]; ++j)
+                {
+                    for (label i = lo[0]; i <= hi[0]; ++i)
+                    {
+                        occupied_[(k*nBins_[1] + j)*nBins_[0] + i] = 1;
+                    }
+                }
+            }
+        }
+    }
 
     // Convex with planar faces: every point of a cell inside all of its
     // planes (relative to the cell size)
@@ -485,7 +580,7 @@ Foam::solidToFluidMappings::exactOverlap::mapElements
                 outside = true;
             }
         }
-        if (outside)
+        if (outside || !touchesCells(bbMin, bbMax, K))
         {
             continue;
         }
@@ -660,6 +755,9 @@ Foam::solidToFluidMappings::exactOverlap::mapElements
             // step costs a cell's planes, the octree's findInside (tet
             // decomposition) hundreds of them
             label seed = -1;
+            // The walk left through another processor's face: the last
+            // cell here (the element is that processor's, or partly)
+            label exitCell = -1;
             const label maxSteps = mesh_.nCells();
             label start = seedCell_[e] >= 0 ? seedCell_[e] : hint;
             if (start < 0 && mesh_.nCells() > 0)
@@ -695,11 +793,35 @@ Foam::solidToFluidMappings::exactOverlap::mapElements
                         seed = celli;
                         break;
                     }
+                    if (planes_[best].nbr == -2)
+                    {
+                        exitCell = celli;
+                    }
                     celli = planes_[best].nbr;
                     if (celli < 0) break;
                 }
             }
-            if (seed < 0)
+            if (seed < 0 && exitCell >= 0)
+            {
+                // Its part here, if any, flooded from where the walk left,
+                // then the box search for the rest: the processors' parts
+                // meet along cell faces, and an element across that
+                // staircase may have several pieces here (flooded alone
+                // the mapped volume fell short by 5e-6); the octree's
+                // search for a centroid that is not here is saved
+                stamp[exitCell] = e;
+                queue.clear();
+                queue.push_back(exitCell);
+                if (process(exitCell, true))
+                {
+                    for (size_t q = 1; q < queue.size(); ++q)
+                    {
+                        process(queue[q], true);
+                    }
+                    seedCell_[e] = exitCell;
+                }
+            }
+            else if (seed < 0)
             {
                 seed = tree().findInside(xc);
             }

@@ -145,7 +145,7 @@ class exactOverlap
 public:
 
     //- A cell's half-space c0 x + c1 y + c2 z + c3 >= 0 and the cell
-    //  across its face (-1: boundary)
+    //  across its face (-1: boundary, -2: another processor's cell)
     struct cellPlane
     {
         double c[4];
@@ -166,6 +166,19 @@ private:
 
         //- Bounding box of this processor's mesh points
         mutable boundBox localBb_;
+
+        //- Where this processor's cells are: a grid of bins over localBb_
+        //  (x, y in 2D), a bin set where a cell's bounding box touches it.
+        //  In parallel the bounding boxes of the processors' parts
+        //  overlap: an element in another's part would be searched for in
+        //  vain, the costly search (measured: the mapping's time doubled
+        //  on 2 processors, waterJet2D)
+        mutable std::vector<char> occupied_;
+        mutable label nBins_[3];
+        mutable scalar binSize_[3];
+
+        //- Whether a box (2D: x, y) touches a bin with a cell
+        bool touchesCells(const double bbMin[3], const double bbMax[3], int dim) const;
 
         //- Reuse an element's pieces while its nodes moved less than this
         //  fraction of its size (0: clip every element every mapping)
