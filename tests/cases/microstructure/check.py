@@ -249,5 +249,38 @@ refused('grainSmallerThanTwoElements', [tool('voronoiGrains'), '--grain-size', '
 refused('elementBudget', [tool('imageToMesh'), os.path.join(run, 'image2D', 'synthetic.png'), '--pixel-size',
                           '1e-5', '--element-budget', '50'], ['--element-budget', '50', 'half the mean grain'])
 
+refused('calibrationTarget', [tool('calibrateGBM'), '--target-peak', '-1', '--target-slope', '4e9',
+                              '--out', '.'], ['--target-peak', '-1', 'positive'])
+
+# -- 7. the calibration's iteration (fdemMicro/calibration.py) on a model
+# with a known answer, shaped as the runs are (ucsMicro: the slope falls
+# as about w^-0.7 and the pores; the peak as s and, mildly, with w): from
+# Table 4's w 150, s 1 to targets at w 12, s 1.6, within 5 % in at most 8
+# runs; and the entries written for them
+import math
+from fdemMicro import calibration
+
+
+def synthetic_disc(w, s):
+    slope = 1e10/(1 + 0.3*w**0.8)
+    peak = 3e4*s*(1 + 0.2*math.log(w/50.0)/(1 + 0.05*w))
+    return slope, peak
+
+
+wT, sT = 12.0, 1.6
+kT, pT = synthetic_disc(wT, sT)
+w, s_, hist, ok = calibration.calibrate(synthetic_disc, pT, kT, w0=150, s0=1, tol=0.05, max_runs=8)
+last = hist[-1]
+c.true('calibration.converges', ok and abs(last['slopeError']) <= 0.05
+       and abs(last['peakError']) <= 0.05 and len(hist) <= 8,
+       f"{len(hist)} runs (at most 8): w {w:.4g} (exact {wT}), s {s_:.4g} (exact {sT}); "
+       f"slope {100*last['slopeError']:+.2f} %, peak {100*last['peakError']:+.2f} % (tol 5 %)")
+entries = calibration.interGrain_entries(12.0, 2.0)
+c.true('calibration.entries',
+       all(x in entries for x in ('kn          3.4625e+10;', 'ft          2.4e+07;',
+                                  'c           1e+08;', 'GI          145.2;', 'GII         3628;')),
+       'interGrain at w 12, s 2: k_n 415.5e9/12, f_t 12 MPa x 2, c 50 MPa x 2, '
+       'G_I 36.3 x 4, G_II 907 x 4')
+
 print('    times [s]: ' + ', '.join(f'{k} {v:.1f}' for k, v in timing.items()))
 c.exit()
