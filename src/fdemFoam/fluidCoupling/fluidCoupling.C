@@ -158,6 +158,21 @@ Foam::label Foam::fluidCoupling::findCell
 }
 
 
+Foam::scalar Foam::fluidCoupling::cellSize(const label c, const int dim) const
+{
+    return
+        dim == 2
+      ? Foam::sqrt(mesh_.V()[c]/mesh_.bounds().span().z())
+      : Foam::cbrt(mesh_.V()[c]);
+}
+
+
+Foam::scalar Foam::fluidCoupling::midPlane() const
+{
+    return 0.5*(mesh_.bounds().min().z() + mesh_.bounds().max().z());
+}
+
+
 void Foam::fluidCoupling::sumOverProcessors(std::vector<scalar>& v)
 {
     if (!Pstream::parRun())
@@ -217,7 +232,7 @@ void Foam::fluidCoupling::loadFaces
         // The solid's z is 0 in 2D: sample on the fluid mesh's mid-plane
         if (dim == 2)
         {
-            c.z() = 0.5*(mesh_.bounds().min().z() + mesh_.bounds().max().z());
+            c.z() = midPlane();
         }
     }
 
@@ -232,10 +247,7 @@ void Foam::fluidCoupling::loadFaces
         if (cell >= 0)
         {
             size[2*f] = 1;
-            size[2*f + 1] =
-                dim == 2
-              ? Foam::sqrt(mesh_.V()[cell]/(mesh_.bounds().span().z()))
-              : Foam::cbrt(mesh_.V()[cell]);
+            size[2*f + 1] = cellSize(cell, dim);
         }
     }
     sumOverProcessors(size);
@@ -414,7 +426,7 @@ void Foam::fluidCoupling::carryUnresolvedFragments
     // The fragments that have left the rock, and at each one's centroid
     // the fluid cell's size and velocity (count, h, U; in parallel from
     // the processor holding the centroid)
-    const scalar zMid = 0.5*(mesh_.bounds().min().z() + mesh_.bounds().max().z());
+    const scalar zMid = midPlane();
     auto centroidOf = [&](const int i)
     {
         return point
@@ -440,10 +452,7 @@ void Foam::fluidCoupling::carryUnresolvedFragments
         cellOf[i] = cell;
         scalar* out = &atCentroid[nAtCentroid*i];
         out[0] = 1;
-        out[1] =
-            dim == 2
-          ? Foam::sqrt(mesh_.V()[cell]/depth)
-          : Foam::cbrt(mesh_.V()[cell]);
+        out[1] = cellSize(cell, dim);
         out[2] = U[cell].x();
         out[3] = U[cell].y();
         out[4] = U[cell].z();
@@ -452,7 +461,7 @@ void Foam::fluidCoupling::carryUnresolvedFragments
 
     // Those small for the mesh
     std::vector<char> carried(f.nFragments, 0);
-    std::vector<scalar> diameter(f.nFragments, 0), cellSize(f.nFragments, 0);
+    std::vector<scalar> diameter(f.nFragments, 0), hFluid(f.nFragments, 0);
     std::vector<vector> Uc(f.nFragments, Zero);
     for (int i = 0; i < f.nFragments; ++i)
     {
@@ -470,7 +479,7 @@ void Foam::fluidCoupling::carryUnresolvedFragments
         {
             carried[i] = 1;
             diameter[i] = d;
-            cellSize[i] = h;
+            hFluid[i] = h;
             Uc[i] = vector(in[2], in[3], in[4])/in[0];
             ++nUnresolved_;
             unresolvedVolume_ += f.volume[i];
@@ -542,7 +551,7 @@ void Foam::fluidCoupling::carryUnresolvedFragments
         }
         if (mag(w) > VSMALL)
         {
-            const point x = centroidOf(i) - 4*cellSize[i]*w/mag(w);
+            const point x = centroidOf(i) - 4*hFluid[i]*w/mag(w);
             const label up = findCell(x, c);
             if (up >= 0)
             {

@@ -317,6 +317,12 @@ class fluidCoupling
             const scalar nu
         );
 
+        //- The size of fluid cell c (2D: of its cross-section) [m]
+        scalar cellSize(const label c, const int dim) const;
+
+        //- The fluid mesh's mid-plane z, where a 2D solid is sampled
+        scalar midPlane() const;
+
         //- Sum over the processors, in place (what one processor sampled
         //  and the others left zero comes out the same to the bit on all)
         static void sumOverProcessors(std::vector<scalar>& v);

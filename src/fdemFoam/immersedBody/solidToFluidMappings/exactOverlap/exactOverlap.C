@@ -801,25 +801,14 @@ Foam::solidToFluidMappings::exactOverlap::mapElements
                     if (celli < 0) break;
                 }
             }
+            // The walk left through another processor's face: the
+            // centroid is not here, so not the octree's search for it; the
+            // box search below finds the element's pieces here (an element
+            // across the processors' staircase may have several), and
+            // the next walk starts where this one left
             if (seed < 0 && exitCell >= 0)
             {
-                // Its part here, if any, flooded from where the walk left,
-                // then the box search for the rest: the processors' parts
-                // meet along cell faces, and an element across that
-                // staircase may have several pieces here (flooded alone
-                // the mapped volume fell short by 5e-6); the octree's
-                // search for a centroid that is not here is saved
-                stamp[exitCell] = e;
-                queue.clear();
-                queue.push_back(exitCell);
-                if (process(exitCell, true))
-                {
-                    for (size_t q = 1; q < queue.size(); ++q)
-                    {
-                        process(queue[q], true);
-                    }
-                    seedCell_[e] = exitCell;
-                }
+                seedCell_[e] = exitCell;
             }
             else if (seed < 0)
             {
