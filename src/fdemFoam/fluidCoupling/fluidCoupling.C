@@ -1063,6 +1063,8 @@ void Foam::fluidCoupling::mapInflow(fdem::solid& solid)
     {
         return 0.1*max(1 - alpha[c], scalar(0));
     };
+    // The rock's answer over the next step, its free points answering too
+    flow->linkResponse(dt);
     for (size_t f = 0; f < advancedCell_.size(); ++f)
     {
         const label c = advancedCell_[f];
@@ -1073,13 +1075,13 @@ void Foam::fluidCoupling::mapInflow(fdem::solid& solid)
         for (int k = 0; k < dim; ++k)
         {
             const int i = advancedPoints_[f*dim + k];
-            const scalar A = flow->admittance(i, dt)/nFaces[i];
+            const scalar A = flow->linkAdmittance(i)/nFaces[i];
             if (!(A > 0))
             {
                 continue;
             }
             const scalar pRock = flow->pointPressure(i);
-            const scalar steady = dt*flow->conductionFlux(i)/nFaces[i];
+            const scalar steady = flow->linkUptake(i)/nFaces[i];
             // Linear in the cell's pressure, except where the water
             // cavitates: the rock is held at the floor there (its mouth
             // pressure is clipped), so the link takes that, explicitly;

@@ -44,26 +44,32 @@ Description
        cell c and each of its points i are a link that over the next
        step takes
 
-           v = A (rho_f p_c + p_back - p_i) + dt (K p)_i,
-           A = S_i + dt K_ii
+           v = A_i (rho_f p_c + p_back - p_i) + U_i
 
-       (the flow's admittance(): the point's storage and own conductance,
-       and its conductionFlux(), the flow along the rock at a steady
-       mouth pressure, in equal shares to its wetted faces; p_i the
-       point's pressure at the step's start): the rock's own uptake with
-       its neighbours held, ibPimpleFoam's solidInflowCoeff p +
-       solidInflow. The rock, its mouths held at the fluid's new
-       pressure, takes what it takes (the flow's exchanged(), a point's
-       in equal shares to its wetted faces); the difference (the
-       neighbours' response) is owed by the cell and paid a quarter each
+       (the flow's linkResponse() over the step, in equal shares to the
+       point's wetted faces; p_i the point's pressure at the step's
+       start): U_i what the point takes held at p_i, A_i what it takes
+       more per Pa when all the mouths rise together, from one
+       backward-Euler step of the rock's flow with its free points
+       answering; ibPimpleFoam's solidInflowCoeff p + solidInflow. (The
+       point's own storage and conductance alone, S_i + dt K_ii with its
+       neighbours held, overstated a rise's uptake several-fold where the
+       pore pressure diffuses further than an element in a step: the
+       fluid and the rock's storage then swapped water back and forth,
+       the stagnation pressure swung 4-12 MPa every 7 us in the rock
+       twice as fine, and the swings cracked it: waterJet2D/README.md.)
+       The rock, its mouths held at the fluid's new pressure, takes what
+       it takes (the flow's exchanged(), a point's in equal shares to
+       its wetted faces); the difference (the mouths' uneven rise, the
+       flow's own steps) is owed by the cell and paid a quarter each
        step. Where the cell's pressure is below the cavitation floor
        when the links are made, the rock's mouth is held at the floor
        and the link takes A (p_min - p_i) + dt (K p)_i, explicitly. The
        water is conserved: the fluid loses what the rock gains, late by
-       the debt (coupling.dat: waterToRock, waterTaken; measured 0.2 %
-       by 120 us in 2D, -23 % by 65 us in 3D, where the neighbours'
-       response is larger and the stiff link cancels most of the
-       payment: waterJet3D/README.md). The fluid leaving takes its
+       the debt (coupling.dat: waterToRock, waterTaken; measured 0.06 %
+       by 120 us in 2D; with the old links 0.2 %, and -23 % by 65 us in
+       3D: waterJet3D/README.md). A wet crack at a mouth keeps its own
+       conductance in the link (poreFlow::linkResponse). The fluid leaving takes its
        momentum. A restart goes on with the links, the sinks and the
        debts written with the solid's state.
        fluidMassExchange no: the water is created in the rock, as before.

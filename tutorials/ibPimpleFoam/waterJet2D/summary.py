@@ -128,14 +128,24 @@ def started_extent(d, up):
     the last frame has them all): the elements with damage > 0 (their
     largest joint damage), their off-axis extent (2D |x|, 3D r; largest
     and root-mean-square) and depth below the top: the "cracked area";
-    and the depth beneath the jet (within 10 mm of the axis)."""
+    and the depth beneath the jet (within 10 mm of the axis); and the
+    area (3D: volume) of those elements, in all and within 10 mm of the
+    axis: the cracked zone, which converges with the mesh where the count
+    of joints in it grows with their density (bench/fidelity)."""
     import numpy as np
     out = dict(startedOffMax=0.0, startedOffRms=0.0, startedDepthMax=0.0,
-               startedDepthJet=0.0)
+               startedDepthJet=0.0, startedArea=0.0, startedAreaJet=0.0)
     if not d.get('damage'):
         return out
     P = np.array(d['Points'])
-    C = P.reshape(-1, int(d['offsets'][0]), 3).mean(axis=1)
+    nv = int(d['offsets'][0])
+    E = P.reshape(-1, nv, 3)
+    C = E.mean(axis=1)
+    edges = E[:, 1:, :] - E[:, :1, :]
+    if nv == 3:
+        size = 0.5*np.linalg.norm(np.cross(edges[:, 0], edges[:, 1]), axis=1)
+    else:
+        size = np.abs(np.linalg.det(edges))/6
     off = np.abs(C[:, 0]) if up == 1 else np.hypot(C[:, 0], C[:, 1])
     hit = np.array(d['damage']) > 0
     if hit.any():
@@ -143,6 +153,8 @@ def started_extent(d, up):
                    startedOffRms=float(np.sqrt(np.mean(off[hit]**2))),
                    startedDepthMax=float(P[:, up].max() - C[hit, up].min()))
         jet = hit & (off <= 0.01)
+        out['startedArea'] = float(size[hit].sum())
+        out['startedAreaJet'] = float(size[jet].sum())
         if jet.any():
             out['startedDepthJet'] = float(P[:, up].max() - C[jet, up].min())
     return out
@@ -262,7 +274,7 @@ def results(case='.'):
             r['ft'] = float(m.group(1)) if m else 0.0
     xsOver = []
     r.update(startedOffMax=0.0, startedOffRms=0.0, startedDepthMax=0.0,
-             startedDepthJet=0.0)
+             startedDepthJet=0.0, startedArea=0.0, startedAreaJet=0.0)
     lastFrame = -1.0
     r.update(recoveredTension=0.0, recoveredTensionTime=0.0,
              recoveredTensionX=0.0, recoveredTensionDepth=0.0,
@@ -362,6 +374,13 @@ def main():
              f" mm), {r['startedDepthMax']*1e3:.2f} mm deep "
              f"({r['startedDepthJet']*1e3:.2f} mm within 10 mm of the axis)"
              if r['started'] else ""))
+    if r['started']:
+        unit = 'mm^2' if a == 'x' else 'mm^3'
+        scale = 1e6 if a == 'x' else 1e9
+        print(f"  cracked zone (the elements with a started crack: its size, "
+              f"where the count of its joints grows with their density): "
+              f"{r['startedArea']*scale:.2f} {unit}, "
+              f"{r['startedAreaJet']*scale:.2f} {unit} within 10 mm of the axis")
     print(f"  cracks (broken joints): {r['cracks']}: tensile {r['tensile']} "
           f"({100*r['tensile']/n:.0f} %), shear {r['shear']} "
           f"({100*r['shear']/n:.0f} %), mixed {r['mixed']} "

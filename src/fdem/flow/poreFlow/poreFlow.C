@@ -384,6 +384,138 @@ double fdem::poreFlow::admittance(const int i, const double dt) const
 }
 
 
+void fdem::poreFlow::linkResponse(const double dt)
+{
+    // One backward-Euler step of dt from the present state, the imposed
+    // points held: (S + dt K) p = W - C on the free points, twice: the
+    // imposed points at their present pressures (what they take held),
+    // and raised together by 1 Pa from 0 (what a rise adds, with the
+    // free points' answer). The free points are those of the last solve.
+    linkAdmittance_.assign(nPoints_, 0.0);
+    linkUptake_.assign(nPoints_, 0.0);
+    if (!(dt > 0) || imposed_.size() != size_t(nPoints_)) return;
+    const int Dim = dim_;
+    std::vector<int> row(nPoints_, -1);
+    std::vector<int> point;
+    for (int i = 0; i < nPoints_; ++i)
+    {
+        if (inSystem_[i] && !imposed_[i])
+        {
+            row[i] = int(point.size());
+            point.push_back(i);
+        }
+    }
+    const int n = int(point.size());
+
+    // K p over a point's row: matrix and cracks
+    auto rowK = [&](const int i, const auto& value)
+    {
+        double s = 0;
+        for (int q = kStart_[i]; q < kStart_[i + 1]; ++q)
+        {
+            s += kVal_[q]*value(kCol_[q]);
+        }
+        return s;
+    };
+    std::vector<std::vector<std::pair<int, double>>> crackRow(nPoints_);
+    for (size_t c = 0; c < crackPts_.size(); ++c)
+    {
+        for (int a = 0; a < Dim; ++a)
+        {
+            for (int b = 0; b < Dim; ++b)
+            {
+                crackRow[crackPts_[c][a]].emplace_back
+                (
+                    crackPts_[c][b], crackK_[c][a*3 + b]
+                );
+            }
+        }
+    }
+    auto rowKAll = [&](const int i, const auto& value)
+    {
+        double s = rowK(i, value);
+        for (const auto& kv : crackRow[i]) s += kv.second*value(kv.first);
+        return s;
+    };
+
+    Eigen::VectorXd held, rise;
+    if (n > 0)
+    {
+        std::vector<Eigen::Triplet<double>> t;
+        t.reserve(size_t(n)*(2*dim_ + 4));
+        Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, 2);
+        auto add = [&](const int r, const int jj, const double v)
+        {
+            if (row[jj] >= 0)
+            {
+                t.emplace_back(r, row[jj], dt*v);
+            }
+            else if (imposed_[jj])
+            {
+                b(r, 0) -= dt*v*p_[jj];
+                b(r, 1) -= dt*v;
+            }
+        };
+        for (int r = 0; r < n; ++r)
+        {
+            const int i = point[r];
+            t.emplace_back(r, r, S_[i]);
+            b(r, 0) += W_[i] - C_[i];
+            for (int q = kStart_[i]; q < kStart_[i + 1]; ++q)
+            {
+                add(r, kCol_[q], kVal_[q]);
+            }
+            for (const auto& kv : crackRow[i]) add(r, kv.first, kv.second);
+        }
+        Eigen::SparseMatrix<double> A(n, n);
+        A.setFromTriplets(t.begin(), t.end());
+        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+        if (ldlt.info() != Eigen::Success)
+        {
+            throw error(msg("poreFlow: the exchange links' matrix (", n,
+                " points) could not be factorised"));
+        }
+        held = ldlt.solve(b.col(0));
+        rise = ldlt.solve(b.col(1));
+    }
+    for (int i = 0; i < nPoints_; ++i)
+    {
+        if (!inSystem_[i] || !imposed_[i]) continue;
+        linkUptake_[i] = dt*rowKAll
+        (
+            i, [&](const int j) { return row[j] >= 0 ? held[row[j]] : p_[j]; }
+        );
+        linkAdmittance_[i] = S_[i] + dt*rowKAll
+        (
+            i,
+            [&](const int j)
+            {
+                return row[j] >= 0 ? rise[row[j]] : (imposed_[j] ? 1.0 : 0.0);
+            }
+        );
+    }
+    // A wet crack at a mouth adds its own conductance, dt K^crack_ii: its
+    // water and the mouth cell's are one body of water whose pressure the
+    // crack's faces (their give is not in the flow's storage) follow
+    // within the step; the rise's response alone is the crack's storage,
+    // and once cracks opened the fluid's pressure at their mouths swung
+    // step by step (waterJet2D coarse: 59.6, -8.1, 86.6, -411, 837 MPa
+    // at the stagnation point) and diverged at 87.9 us (with it 118.5
+    // us; the water created in the rock instead: 120 us)
+    for (size_t c = 0; c < crackPts_.size(); ++c)
+    {
+        for (int a = 0; a < Dim; ++a)
+        {
+            const int i = crackPts_[c][a];
+            if (inSystem_[i] && imposed_[i])
+            {
+                linkAdmittance_[i] += dt*crackK_[c][a*3 + a];
+            }
+        }
+    }
+}
+
+
 bool fdem::poreFlow::wettedPressure(const int i, double& p) const
 {
     if (wetCount_[i] > 0)
@@ -799,8 +931,10 @@ void fdem::poreFlow::solveDim
 
     // Crack conductance along each wet crack (linear elements on the
     // facet, reference geometry), added to the matrix's
-    std::vector<std::array<int, 3>> crackPts;
-    std::vector<std::array<double, 9>> crackK;
+    std::vector<std::array<int, 3>>& crackPts = crackPts_;
+    std::vector<std::array<double, 9>>& crackK = crackK_;
+    crackPts.clear();
+    crackK.clear();
     const double mu = fluid_.viscosity;
     for (size_t c = 0; c < wetList_.size(); ++c)
     {
@@ -877,6 +1011,7 @@ void fdem::poreFlow::solveDim
         isD[i] = 1;
         pD[i] = fixedValue_[q];
     }
+    imposed_ = isD;
     linearSolver& ls = *solver_;
     std::vector<int> row(nPoints_, -1);
     std::vector<int> point;

@@ -80,8 +80,9 @@ Description
     water each such point of imposed pressure gives the rock (its storage
     change and its flux (K p)_i) is counted point by point (exchanged(),
     summing to the inflow to round-off) for the fluid coupling, which
-    takes it from the fluid; admittance() and conductionFlux() are what it
-    needs to take it implicitly (Foam::fluidCoupling).
+    takes it from the fluid; linkResponse() is what it needs to take it
+    implicitly (Foam::fluidCoupling): the rock's answer over the fluid's
+    step, its free points answering.
 
 SourceFiles
     poreFlow.C
@@ -258,6 +259,19 @@ class poreFlow
             //  cavitation bound applied) [Pa]
             std::vector<double> pElement_;
 
+            //- The points of imposed pressure (wetted or fixed) and the
+            //  wet cracks' conductance (points, element matrix) at the
+            //  last solve
+            std::vector<char> imposed_;
+            std::vector<std::array<int, 3>> crackPts_;
+            std::vector<std::array<double, 9>> crackK_;
+
+            //- Per imposed point, from linkResponse(dt): the water it takes
+            //  over dt held at its pressure, and what it takes more per Pa
+            //  that all imposed points rise together
+            std::vector<double> linkUptake_;
+            std::vector<double> linkAdmittance_;
+
 
         // Solve
 
@@ -420,6 +434,9 @@ public:
             ar(wettedFlux_);
             ar(diagK_);
             ar(conductionFlux_);
+            ar(imposed_);
+            ar(crackPts_);
+            ar(crackK_);
             ar(exchanged_);
             ar(dtSinceSolve_);
             ar(stepsSinceSolve_);
@@ -499,6 +516,22 @@ public:
         //  S_i + dt K_ii [m^3/Pa; m^2/Pa in 2D] (0 where not solved for);
         //  at least what it takes with its neighbours free
         double admittance(int i, double dt) const;
+
+        //- The response of the rock to its imposed points over a time dt
+        //  (one backward-Euler step from the present state, the free
+        //  points of the last solve free): per imposed point i, the water
+        //  it takes held at its pressure, linkUptake(i), and what it takes
+        //  more when every imposed point rises by 1 Pa, linkAdmittance(i)
+        //  [m^3/Pa; m^2/Pa in 2D], plus the own conductance of the wet
+        //  cracks at the point (dt K^crack_ii: the crack's water and the
+        //  mouth's are one body; poreFlow.C). Unlike admittance() the
+        //  matrix's neighbours answer: over a fluid step the pore
+        //  pressure diffuses further than an element (Gildehaus: 1.6 mm
+        //  in 0.3 us), and the own conductance overstated the uptake of
+        //  a rise several-fold
+        void linkResponse(double dt);
+        double linkUptake(int i) const { return linkUptake_[i]; }
+        double linkAdmittance(int i) const { return linkAdmittance_[i]; }
 
         //- Number of mesh points
         int nPoints() const { return nPoints_; }
