@@ -434,6 +434,9 @@ public:
             ar(wettedFlux_);
             ar(diagK_);
             ar(conductionFlux_);
+            // (a section: a state of the version before them is refused
+            // by name, not misread)
+            ar.section("exchangeLinks");
             ar(imposed_);
             ar(crackPts_);
             ar(crackK_);
