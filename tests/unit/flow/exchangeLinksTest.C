@@ -43,13 +43,7 @@ struct column
         mesh(fdem::rectangleMesh(0.002, 0.01, 10, 50)),
         d(mesh)
     {
-        fdem::materialSettings m;
-        m.E = 19.5e9; m.nu = 0.265; m.rho = 2000;
-        m.poroModel = "biotDrained";
-        m.poroCoeffs = fdem::modelCoeffs("biotDrainedCoeffs");
-        m.poroCoeffs.set("permeability", 1e-12);
-        m.poroCoeffs.set("porosity", 0.22);
-        m.poroCoeffs.set("Ks", 37e9);
+        const fdem::materialSettings m = drainedRock(19.5e9, 0.265, 1e-12, 0.22, 37e9);
         materials.push_back(fdem::stVenantKirchhoff::from(m, flow.fluid, "solid"));
         const std::vector<int> elementMaterial(d.nElements_, 0);
         f.reset(new fdem::poreFlow(d, flow, elementMaterial, materials, {}, {}));

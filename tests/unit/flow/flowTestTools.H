@@ -33,6 +33,30 @@ inline int nodeOfPoint(const fdem::discretisation& d, const int i)
     return -1;
 }
 
+//- A drained porous rock (biotDrained): E, nu, rho 2000, its
+//  permeability, porosity, grain modulus Ks and Forchheimer beta
+inline fdem::materialSettings drainedRock
+(
+    const double E,
+    const double nu,
+    const double k,
+    const double porosity,
+    const double Ks,
+    const double beta = 0
+)
+{
+    fdem::materialSettings m;
+    m.E = E; m.nu = nu; m.rho = 2000;
+    m.poroModel = "biotDrained";
+    m.poroCoeffs = fdem::modelCoeffs("biotDrainedCoeffs");
+    m.poroCoeffs.set("permeability", k);
+    m.poroCoeffs.set("porosity", porosity);
+    m.poroCoeffs.set("Ks", Ks);
+    if (beta > 0) m.poroCoeffs.set("forchheimer", beta);
+    return m;
+}
+
+
 //- The mesh point nearest (x, y)
 inline int pointAt(const fdem::conformingMesh& m, const double x, const double y)
 {

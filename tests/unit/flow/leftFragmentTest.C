@@ -38,13 +38,7 @@ TEST(leftFragments, aFragmentThatLeftIsNotPushedByTheRocksWater)
     for (int run = 0; run < 2; ++run)
     {
         fdem::solidSettings set;
-        fdem::materialSettings m;
-        m.E = 10e9; m.nu = 0.25; m.rho = 2000;
-        m.poroModel = "biotDrained";
-        m.poroCoeffs = fdem::modelCoeffs("biotDrainedCoeffs");
-        m.poroCoeffs.set("permeability", 1e-12);
-        m.poroCoeffs.set("porosity", 0.2);
-        m.poroCoeffs.set("Ks", 36e9);
+        const fdem::materialSettings m = drainedRock(10e9, 0.25, 1e-12, 0.2, 36e9);
         set.materials["solid"] = m;
         set.joints.kn = 1000*m.E;
         set.flow.interval = 1;
