@@ -129,7 +129,7 @@ IOdictionary immersedBodyProperties
 fdemProperties::checkEntries
 (
     immersedBodyProperties,
-    {"penaltyFactor", "log", "rhoRef", "cavitation"}
+    {"penaltyFactor", "log", "rhoRef", "cavitation", "speedOfSound"}
 );
 
 // sigma_hat deltaT: 1 is the report's sigma_hat = rho_f/deltaT

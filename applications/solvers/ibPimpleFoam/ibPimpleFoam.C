@@ -91,6 +91,16 @@ Description
     than water can reach it (tests/cases/cavitation), not for a
     cavitating jet's cloud.
 
+    Compressible water (immersedBodyProperties speedOfSound c > 0;
+    createCompressibility.H, compressibilityPEqn.H): continuity becomes
+
+        (1/c^2) dp/dt + div(phi) = 0
+
+    (linear acoustic water, K_f = rho c^2, implicit Euler): water enclosed
+    by moving pieces answers with K_f dV/V, a face moving at v into it with
+    rho c v (the water hammer, tests/cases/waterHammer), where the
+    incompressible pressure is unbounded.
+
     Fragments too small for the fluid mesh (fdemSolid's unresolvedCells,
     Foam::fluidCoupling) are carried as particles, not immersed bodies:
     the fluid receives the reaction of their drag and pressure-gradient
@@ -121,6 +131,7 @@ Usage
         penaltyFactor | lambda = sigma_hat dt/rho_f, > 0; 1 is the report's; larger for large steps to steady state | no | 1
         log           | log force and div(u_hat) each step  | no       | true
         cavitation    | the water cavitates below the coupled fdemSolid's minPressure (needs one) | no | no
+        speedOfSound  | compressible water: its speed of sound [m/s] > 0 (1482 at 20 C); 0 incompressible | no | 0
     \endtable
 
     The coupling updates the fields each step through the registry:
@@ -181,6 +192,7 @@ int main(int argc, char *argv[])
     #include "setInitialDeltaTUnlessRestart.H"
     #include "createFdemSolid.H"
     #include "createCavitation.H"
+    #include "createCompressibility.H"
 
     turbulence->validate();
 

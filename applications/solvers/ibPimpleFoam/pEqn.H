@@ -44,6 +44,7 @@ while (pimple.correctNonOrthogonal())
 
     #include "immersedBodyPEqn.H"
     #include "cavitationPEqn.H"
+    #include "compressibilityPEqn.H"
 
     pEqn.setReference(pRefCell, pRefValue);
 

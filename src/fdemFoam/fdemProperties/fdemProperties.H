@@ -103,6 +103,8 @@ Usage
         {
             residualAperture 1e-5;         // [m]
             maxAperture 2e-4;              // open water beyond [m]
+            friction    0.1;               // turbulent, along the crack
+            mouthLoss   1;                 // velocity heads at a mouth
         }
     }
 
@@ -157,7 +159,7 @@ Usage
         pMin            | cavitation of the pore and crack water [Pa] | no | -1e5
         interval        | solid steps between implicit flow solves, >= 1 | no | 10
         crackFlow       | crack flow law: none or cubicLaw     | no       | none
-        cubicLawCoeffs  | residualAperture [m] > 0, maxAperture [m] > residualAperture | with cubicLaw | maxAperture 1e-4
+        cubicLawCoeffs  | residualAperture [m] > 0, maxAperture [m] > residualAperture, the water's inertia: friction >= 0 (Darcy-Weisbach, rough turbulent), mouthLoss >= 0 (velocity heads a mouth costs) | with cubicLaw | maxAperture 1e-4, friction 0, mouthLoss 0
         gravity         | gravity vector [m/s^2], or a Function1 of time | no  | (0 0 0)
         quasiStatic     | each time step a load level relaxed to its static state (dynamic relaxation, adaptive damping: fdem::dynamicRelaxation); solid-only runs, no pore-water flow or rigid fragments | no | off
         enabled (quasiStatic) | switch                         | no       | yes

@@ -14,6 +14,13 @@ Description
         its water to round-off (1e-12 relative) while the faces move and
         the pressures change, with the undrained response dp = -K_f
         dV/V of a single crack's water (1e-6);
+      - the water's inertia (friction f, mouth loss K_m): a straight
+        crack between two wetted points at a pressure difference dp of
+        10^7-10^8 Pa carries, steady, the flow of the quadratic law
+        dp = L a v + rho (f L/(4 w) + K_m) v^2 (two mouth segments of one
+        mouth each; a = 12 mu/w^2): the lagged (Picard) conductance
+        converges to it within 1e-6, the laminar law's flow being 4-60
+        times more; the turbulent limit is Bernoulli's speed;
       - a dry crack (not connected to water) carries none;
       - the water the fluid gives: the water exchanged at the wetted and
         fixed-pressure points (their storage and their flux, per point)
@@ -183,6 +190,60 @@ TEST(cubicLaw, closedNetworkConservesWater)
         worst, pEnd, pExpect, (pEnd - p1)/(pExpect - p1) - 1);
     EXPECT_LT(worst, 1e-12);
     EXPECT_NEAR((pEnd - p1)/(pExpect - p1), 1, 0.05);
+}
+
+
+TEST(cubicLaw, inertialFlowBetweenPlates)
+{
+    const double L = 0.01, h = 0.001, w = 1e-4, f = 0.1, Km = 1.5;
+    for (const double dp : {1e7, 1e8})
+    {
+        strip s(L, h, 20, w);
+        s.flow.crackFlowCoeffs.set("maxAperture", 1e-3);
+        s.flow.crackFlowCoeffs.set("friction", f);
+        s.flow.crackFlowCoeffs.set("mouthLoss", Km);
+        fdem::poreFlow fl(s.d, s.flow, s.elementMaterial, s.materials, {}, {});
+        std::vector<double> cracked(s.d.nJoints_, 0.0);
+        for (const int j : jointsOnLine(s.d, 0, 0, L)) cracked[j] = 1;
+        const int i1 = pointAt(s.mesh, 0, 0), i2 = pointAt(s.mesh, L, 0);
+        const int n1 = nodeOfPoint(s.d, i1), n2 = nodeOfPoint(s.d, i2);
+        fl.addWetted(&n1, 1, dp);
+        fl.addWetted(&n2, 1, 0);
+        // Long steps: steady at each one's lagged conductance
+        int it = 0;
+        double q = 0, change = 1;
+        for (; it < 200 && change > 1e-9; ++it)
+        {
+            fl.update(s.x);
+            fl.solve(s.x, 1e3, cracked);
+            const double qNew = fl.wettedFlux(i1);
+            change = std::abs(qNew - q)/std::abs(qNew);
+            q = qNew;
+        }
+        const double mu = s.flow.fluid.viscosity, rho = s.flow.fluid.density;
+        const double a = 12*mu/(w*w);
+        const double B = rho*(f*L/(4*w) + Km);
+        const double v = 2*dp/(L*a + std::sqrt(L*a*L*a + 4*B*dp));
+        const double qExact = w*v, qLaminar = w*w*w/(12*mu)*dp/L;
+        const double vBernoulli = std::sqrt(dp/B);
+        std::printf("  inertial crack flow, dp %.0e Pa: q %.9e m^2/s against the "
+            "quadratic law's %.9e (rel. %.2e, tol 1e-6) after %d solves; laminar "
+            "%.3e (%.1f x); v %.1f m/s, the turbulent limit sqrt(dp/B) %.1f m/s\n",
+            dp, q, qExact, q/qExact - 1, it, qLaminar, qLaminar/qExact, v, vBernoulli);
+        EXPECT_NEAR(q/qExact, 1, 1e-6);
+        EXPECT_NEAR(-fl.wettedFlux(i2)/qExact, 1, 1e-6);
+        EXPECT_GT(qLaminar/qExact, 4);
+        EXPECT_LT(v, vBernoulli);
+        EXPECT_GT(v, 0.5*vBernoulli);
+    }
+    // Misspelt and unknown entries are refused
+    strip s(L, h, 4, w);
+    s.flow.crackFlowCoeffs.set("frictoin", 0.1);
+    EXPECT_THROW
+    (
+        fdem::poreFlow(s.d, s.flow, s.elementMaterial, s.materials, {}, {}),
+        fdem::error
+    );
 }
 
 

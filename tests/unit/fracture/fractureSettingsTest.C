@@ -122,6 +122,7 @@ TEST(fractureSettings, classesAndStableStep)
     }
     set.joints.kn = 1e3;           // elastic-free: joints negligible
     set.joints.model = "elastic";
+    set.joints.coeffs = fdem::modelCoeffs("elasticCoeffs");
     fdem::solid sp(m, set);
     set.materials["1"].poroModel = "none";
     set.materials["2"].poroModel = "none";
@@ -151,7 +152,11 @@ TEST(fractureSettings, initialStressBeyondTheEnvelopeRefused)
         m.initialStress = s0;
         set.materials["solid"] = m;
         set.joints = cohesiveGildehaus(20*gildehaus::E);
-        if (law == "elastic") set.joints.model = "elastic";
+        if (law == "elastic")
+        {
+            set.joints.model = "elastic";
+            set.joints.coeffs = fdem::modelCoeffs("elasticCoeffs");
+        }
         fdem::solid s(twoTriangles(1e-3, 5e-4), set);
         return s.nElements();
     };
@@ -179,7 +184,8 @@ TEST(fractureSettings, initialStressBeyondTheEnvelopeRefused)
 
 // A value of the wrong type in a Coeffs dictionary is an error naming it,
 // not the default and not "missing": a word for a number (required ft,
-// optional modeThreshold) and a number for a word (softening)
+// optional modeThreshold) and a number for a word (softening); a
+// misspelt optional entry (modeTreshold) is refused naming the allowed
 TEST(fractureSettings, wrongTypeInCoeffsRefused)
 {
     using namespace fdemTest;
@@ -220,4 +226,11 @@ TEST(fractureSettings, wrongTypeInCoeffsRefused)
     o.coeffs.setWord("modeThreshold", "half");
     m = message(o);
     EXPECT_NE(m.find("entry 'modeThreshold' = half in cohesiveCoeffs: allowed a number"), std::string::npos) << m;
+
+    // A misspelt optional entry is refused, not its default taken
+    fdem::jointSettings t = j;
+    t.coeffs.set("modeTreshold", 0.2);
+    m = message(t);
+    EXPECT_NE(m.find("unknown entry 'modeTreshold' in cohesiveCoeffs"), std::string::npos) << m;
+    EXPECT_NE(m.find("modeThreshold"), std::string::npos) << m;   // allowed
 }

@@ -26,6 +26,7 @@ Usage
 #include "error.H"
 
 #include <map>
+#include <set>
 #include <string>
 
 namespace fdem
@@ -45,6 +46,10 @@ private:
 
     std::map<std::string, double> scalars_;
     std::map<std::string, std::string> words_;
+
+    //- The keys a model asked for (get, getOrDefault, found...): an
+    //  entry no model asks for is a misspelt or a foreign one
+    mutable std::set<std::string> asked_;
 
     //- A word where a number belongs (or the reverse) is an error, not
     //  the default nor "missing"
@@ -84,12 +89,14 @@ public:
 
     bool found(const std::string& key) const
     {
+        asked_.insert(key);
         return scalars_.count(key) || words_.count(key);
     }
 
     //- A required scalar, range-checked
     double get(const std::string& key, double lower = 0, check c = any) const
     {
+        asked_.insert(key);
         notAWord(key);
         const auto it = scalars_.find(key);
         if (it == scalars_.end())
@@ -109,6 +116,7 @@ public:
         check c = any
     ) const
     {
+        asked_.insert(key);
         notAWord(key);
         const auto it = scalars_.find(key);
         if (it == scalars_.end()) return deflt;
@@ -119,6 +127,7 @@ public:
     //- An optional word
     std::string getWordOrDefault(const std::string& key, const std::string& d) const
     {
+        asked_.insert(key);
         const auto n = scalars_.find(key);
         if (n != scalars_.end())
         {
@@ -127,6 +136,24 @@ public:
         }
         const auto it = words_.find(key);
         return it == words_.end() ? d : it->second;
+    }
+
+    //- Throws fdem::error for the first entry no one asked for, naming
+    //  the ones asked for (a model calls nothing after its constructor)
+    void checkAllAsked(const std::string& what) const
+    {
+        auto refuse = [&](const std::string& key)
+        {
+            std::string allowed;
+            for (const std::string& k : asked_)
+            {
+                allowed += (allowed.empty() ? "" : " ") + k;
+            }
+            throw error(msg("unknown entry '", key, "' in ", name_, " (",
+                what, "): allowed (", allowed, ")"));
+        };
+        for (const auto& e : scalars_) if (!asked_.count(e.first)) refuse(e.first);
+        for (const auto& e : words_) if (!asked_.count(e.first)) refuse(e.first);
     }
 
     const std::map<std::string, double>& scalars() const { return scalars_; }

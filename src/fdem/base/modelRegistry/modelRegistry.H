@@ -5,7 +5,8 @@ Description
     The run-time selection shared by the core's model families (joint law,
     contact, pore pressure): a family keeps a name -> constructor map, and
     newModel() builds the named model or throws fdem::error listing the
-    names allowed. The core's counterpart of OpenFOAM's
+    names allowed, and refuses a coefficient the model did not ask for
+    (a misspelt optional entry is an error, not its default). The core's counterpart of OpenFOAM's
     runTimeSelectionTable.
 
 Usage
@@ -53,7 +54,9 @@ std::unique_ptr<Model> newModel
         }
         throw error(msg(family, " '", type, "': allowed (", allowed, ")"));
     }
-    return it->second(coeffs);
+    std::unique_ptr<Model> model = it->second(coeffs);
+    coeffs.checkAllAsked(family + " '" + type + "'");
+    return model;
 }
 
 } // End namespace fdem

@@ -80,6 +80,28 @@ public:
     //- Transmissivity [m^3/(Pa s)] of aperture w for a water of viscosity
     //  mu [Pa s]: flow per unit width q = -T grad p
     virtual double transmissivity(double w, double mu) const = 0;
+
+    //- Whether the water's inertia resists (inertialShare below 1)
+    virtual bool inertial() const { return false; }
+
+    //- The share of transmissivity(w, mu) that conducts at the pressure
+    //  gradient G [Pa/m] along a crack segment of length L [m] that meets
+    //  nMouths mouths (its points on the open water), for a water of
+    //  viscosity mu and density rho: below 1 where the water's inertia
+    //  resists (1: the laminar law alone)
+    virtual double inertialShare
+    (
+        double w,
+        double G,
+        double L,
+        int nMouths,
+        double mu,
+        double rho
+    ) const
+    {
+        (void)w; (void)G; (void)L; (void)nMouths; (void)mu; (void)rho;
+        return 1;
+    }
 };
 
 } // End namespace fdem

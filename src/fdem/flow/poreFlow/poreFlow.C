@@ -935,12 +935,13 @@ void fdem::poreFlow::solveDim
     std::vector<std::array<double, 9>>& crackK = crackK_;
     crackPts.clear();
     crackK.clear();
+    std::vector<double> crackW, crackT, crackA;
     const double mu = fluid_.viscosity;
     for (size_t c = 0; c < wetList_.size(); ++c)
     {
         const int j = wetList_[c];
         if (wet_[j] != 1) continue;
-        double w3 = 0;
+        double w3 = 0, wMean = 0;
         for (int p = 0; p < Dim; ++p)
         {
             const double w = crackModel_->conductingAperture
@@ -948,7 +949,11 @@ void fdem::poreFlow::solveDim
                 pairOpening_[c*Dim + p], crackDamage_[c]
             );
             w3 += crackModel_->transmissivity(w, mu)/Dim;
+            wMean += w/Dim;
         }
+        crackW.push_back(wMean);
+        crackT.push_back(w3);
+        crackA.push_back(d_.jointArea_[j]);
         std::array<int, 3> pt{{-1, -1, -1}};
         std::array<double, 9> k{};
         double X[3][3] = {};
@@ -1012,6 +1017,44 @@ void fdem::poreFlow::solveDim
         pD[i] = fixedValue_[q];
     }
     imposed_ = isD;
+
+    // The water's inertia in the cracks: each segment's share of its
+    // laminar conductance at the gradient of the present pressures (the
+    // wetted points' new ones; lagged, Picard)
+    const size_t nInertial =
+        crackModel_ && crackModel_->inertial() ? crackPts.size() : 0;
+    for (size_t c = 0; c < nInertial; ++c)
+    {
+        double pe[3] = {0, 0, 0};
+        int nMouths = 0;
+        for (int a = 0; a < Dim; ++a)
+        {
+            const int i = crackPts[c][a];
+            pe[a] = isD[i] ? pD[i] : p_[i];
+            nMouths += isD[i];
+        }
+        // |grad p|^2 on the segment: p^T K p/(T A), grad p being uniform
+        double pKp = 0;
+        for (int a = 0; a < Dim; ++a)
+        {
+            for (int bb = 0; bb < Dim; ++bb)
+            {
+                pKp += pe[a]*crackK[c][a*3 + bb]*pe[bb];
+            }
+        }
+        if (!(crackT[c] > 0) || !(crackA[c] > 0)) continue;
+        const double G = std::sqrt(std::max(pKp, 0.0)/(crackT[c]*crackA[c]));
+        const double L = Dim == 2 ? crackA[c] : std::sqrt(crackA[c]);
+        const double share = crackModel_->inertialShare
+        (
+            crackW[c], G, L, nMouths, mu, fluid_.density
+        );
+        if (share < 1)
+        {
+            for (double& k : crackK[c]) k *= share;
+        }
+    }
+
     linearSolver& ls = *solver_;
     std::vector<int> row(nPoints_, -1);
     std::vector<int> point;
