@@ -188,8 +188,14 @@ pictures_written('voronoiDisc', [os.path.join(out, 'grains_mesh.png')])
 
 out = os.path.join(run, 'voronoiJunctions')
 vj = timed('voronoiJunctions', tools.voronoi_grains, domain.Rectangle(6e-3, 6e-3), 1e-3, 0.15, 0.15,
-           'junctions', 4e-4, 1e-4, 2, out, log=quiet)
+           'junctions', 4e-4, 1e-4, 2, out, log=quiet, origin=(-0.003, 0.015))
 c.close('voronoiJunctions.porosity', vj['mesh'].porosity(), 0.15, 0.01, relative=False)
+# --origin: the sample placed in a scene (waterJetMicro: beneath the jet);
+# the nodes written are the domain's shifted by it, to round-off
+shifted = mshio.read_msh22(os.path.join(out, 'grains.msh'))['X'][:, :2]
+shift = np.abs(shifted - vj['mesh'].X[:, :2] - np.array([-0.003, 0.015])).max()
+c.true('voronoiJunctions.origin', shift < 1e-15,
+       f'nodes written at the domain\'s + (-3, 15) mm to {shift:.2g} m (< 1e-15 m)')
 check_bisectors('voronoiJunctions', vj['mesh'], vj['seeds'])
 
 out = os.path.join(run, 'voronoiBox')
@@ -242,6 +248,8 @@ def refused(label, cmd, needles):
 tool = lambda name: os.path.join(tools_dir, name)
 refused('colourImage', [tool('imageToMesh'), 'rgb.png', '--pixel-size', '1e-5'],
         ['image', '(32, 32, 3)', 'grey'])
+refused('origin', [tool('voronoiGrains'), '--domain', 'rectangle', '--origin', '1', '2', '3', '--out', '.'],
+        ['--origin', '1.0 2.0 3.0', '2 finite coordinates'])
 refused('porosity', [tool('voronoiGrains'), '--porosity', '0.7', '--out', '.'],
         ['--porosity', '0.7', '[0, 0.6]'])
 refused('grainSmallerThanTwoElements', [tool('voronoiGrains'), '--grain-size', '3e-4', '--element-size',

@@ -174,7 +174,9 @@ class Mesh:
                 f'loose elements dropped {self.dropped_loose}')
 
     # -- output ----------------------------------------------------------
-    def write(self, msh_path, materials_path=None, material='quartz'):
+    def write(self, msh_path, materials_path=None, material='quartz', origin=None):
+        """gmsh 2.2 file (and the grains' materials); origin: a shift of the
+        nodes, the domain's origin placed there in the scene."""
         names = [g for g in list(self.domain.groups) + ['pores']]
         ftag = {g: i + 1 for i, g in enumerate(names)}
         fdim, cdim = self.dim - 1, self.dim
@@ -189,9 +191,12 @@ class Mesh:
                 f.write(f'{cdim} {i} "grain{i}"\n')
             f.write('$EndPhysicalNames\n')
             f.write(f'$Nodes\n{len(self.X)}\n')
-            z = self.X[:, 2] if self.dim == 3 else np.zeros(len(self.X))
+            X = np.zeros((len(self.X), 3))
+            X[:, :self.dim] = self.X[:, :self.dim]
+            if origin is not None:
+                X[:, :len(origin)] += np.asarray(origin, float)
             f.write(''.join(f'{i + 1} {x:.17g} {y:.17g} {zz:.17g}\n'
-                            for i, (x, y, zz) in enumerate(zip(self.X[:, 0], self.X[:, 1], z))))
+                            for i, (x, y, zz) in enumerate(X)))
             f.write('$EndNodes\n')
             f.write(f'$Elements\n{len(self.F) + len(self.T)}\n')
             lines, e = [], 0

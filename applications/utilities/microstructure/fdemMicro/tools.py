@@ -14,14 +14,18 @@ def _paths(out_dir, name):
     return lambda suffix: os.path.join(out_dir, name + suffix)
 
 
-def write_mesh(m, p, out_dir, title=''):
-    m.write(p('.msh'), os.path.join(out_dir, 'grainMaterials'))
+def write_mesh(m, p, out_dir, title='', origin=None):
+    m.write(p('.msh'), os.path.join(out_dir, 'grainMaterials'), origin=origin)
     pictures.mesh(p('_mesh.png'), m, title)
 
 
 def voronoi_grains(dom, grain_size, spread, porosity, pore_kind, pore_size, h, seed,
-                   out_dir, name='grains', log=print):
+                   out_dir, name='grains', log=print, origin=None):
     check_porosity('--porosity', porosity)
+    if origin is not None and (len(origin) != dom.dim
+                               or not all(math.isfinite(c) for c in origin)):
+        raise InputError('--origin', ' '.join(str(c) for c in origin),
+                         f'{dom.dim} finite coordinates [m] for a {dom.dim}D domain')
     check_positive('--element-size', h)
     check_grain_vs_element('--grain-size', grain_size, h)
     if pore_kind not in ('grains', 'junctions'):
@@ -42,7 +46,7 @@ def voronoi_grains(dom, grain_size, spread, porosity, pore_kind, pore_size, h, s
     m = meshing.mesh_voronoi(dom, seeds, void, h, centres, radius)
     log(m.summary())
     p = _paths(out_dir, name)
-    write_mesh(m, p, out_dir)
+    write_mesh(m, p, out_dir, origin=origin)
     return dict(mesh=m, seeds=seeds, void=void, pore_centres=centres, pore_radius=radius)
 
 
