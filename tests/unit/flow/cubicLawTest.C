@@ -66,6 +66,28 @@ struct strip
         flow.crackFlowCoeffs.set("residualAperture", w);
         x = d.X0_;
     }
+
+    //- Cracked flags: the joints along the mid-line, 0 < x < L
+    std::vector<double> midLineCracked(double L) const
+    {
+        std::vector<double> cracked(d.nJoints_, 0.0);
+        for (const int j : jointsOnLine(d, 0, 0, L)) cracked[j] = 1;
+        return cracked;
+    }
+
+    //- The crack's two ends on the open water at p0 (x = 0) and pL (x =
+    //  L); returns their points
+    std::array<int, 2> wetEnds
+    (
+        fdem::poreFlow& f, double L, double p0, double pL
+    ) const
+    {
+        const std::array<int, 2> i{{pointAt(mesh, 0, 0), pointAt(mesh, L, 0)}};
+        const int n0 = nodeOfPoint(d, i[0]), nL = nodeOfPoint(d, i[1]);
+        f.addWetted(&n0, 1, p0);
+        f.addWetted(&nL, 1, pL);
+        return i;
+    }
 };
 
 } // End anonymous namespace
@@ -76,13 +98,8 @@ TEST(cubicLaw, steadyFlowBetweenPlates)
     const double L = 0.01, h = 0.001, w = 20e-6, p1 = 2e6, p2 = 0.5e6;
     strip s(L, h, 20, w);
     fdem::poreFlow f(s.d, s.flow, s.elementMaterial, s.materials, {}, {});
-    std::vector<double> cracked(s.d.nJoints_, 0.0);
-    for (const int j : jointsOnLine(s.d, 0, 0, L)) cracked[j] = 1;
-
-    const int i1 = pointAt(s.mesh, 0, 0), i2 = pointAt(s.mesh, L, 0);
-    const int n1 = nodeOfPoint(s.d, i1), n2 = nodeOfPoint(s.d, i2);
-    f.addWetted(&n1, 1, p1);
-    f.addWetted(&n2, 1, p2);
+    const std::vector<double> cracked = s.midLineCracked(L);
+    const auto [i1, i2] = s.wetEnds(f, L, p1, p2);
 
     // Transient from p = 0 (a maximum principle), then steady (a long
     // step: the storage term negligible)
@@ -203,12 +220,8 @@ TEST(cubicLaw, inertialFlowBetweenPlates)
         s.flow.crackFlowCoeffs.set("friction", f);
         s.flow.crackFlowCoeffs.set("mouthLoss", Km);
         fdem::poreFlow fl(s.d, s.flow, s.elementMaterial, s.materials, {}, {});
-        std::vector<double> cracked(s.d.nJoints_, 0.0);
-        for (const int j : jointsOnLine(s.d, 0, 0, L)) cracked[j] = 1;
-        const int i1 = pointAt(s.mesh, 0, 0), i2 = pointAt(s.mesh, L, 0);
-        const int n1 = nodeOfPoint(s.d, i1), n2 = nodeOfPoint(s.d, i2);
-        fl.addWetted(&n1, 1, dp);
-        fl.addWetted(&n2, 1, 0);
+        const std::vector<double> cracked = s.midLineCracked(L);
+        const auto [i1, i2] = s.wetEnds(fl, L, dp, 0);
         // Long steps: steady at each one's lagged conductance
         int it = 0;
         double q = 0, change = 1;
@@ -270,8 +283,7 @@ TEST(cubicLaw, exchangedWaterIsTheInflow)
     const int i1 = pointAt(s.mesh, 0, 0), i2 = pointAt(s.mesh, L, 0);
     // The far end a fixed-pressure boundary, the near end the fluid's
     fdem::poreFlow f(s.d, s.flow, s.elementMaterial, s.materials, {i2}, {0.2e6});
-    std::vector<double> cracked(s.d.nJoints_, 0.0);
-    for (const int j : jointsOnLine(s.d, 0, 0, L)) cracked[j] = 1;
+    const std::vector<double> cracked = s.midLineCracked(L);
     const int n1 = nodeOfPoint(s.d, i1);
 
     const int nv = 3;
