@@ -638,11 +638,13 @@ void fdem::poreFlow::pressures()
 {
     const int nv = dim_ + 1;
 
-    // Pressures at fixed water; the drained elements' means
+    // Pressures at fixed water; the drained elements' means. A point
+    // without storage (only on open cracks: the fluid's water) keeps the
+    // pressure it was given (W - C = 0 there: 0/0 otherwise)
     #pragma omp parallel for schedule(static) if(nPoints_ >= 8192)
     for (int i = 0; i < nPoints_; ++i)
     {
-        if (inSystem_[i]) p_[i] = (W_[i] - C_[i])/S_[i];
+        if (inSystem_[i] && S_[i] > 0) p_[i] = (W_[i] - C_[i])/S_[i];
     }
     for (const int e : drained_)
     {
