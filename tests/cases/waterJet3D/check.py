@@ -24,10 +24,13 @@ and 0.01 (the tutorial's).
   1e-3 of the exact mapping's at 5 us;
 - gildehausNearest: Gildehaus' peak sigma1/ft above basalt's (the report:
   Gildehaus cracks, basalt does not); sigma1 of the stress recovered at
-  the mesh's vertices (summary.py), which converges with the rock mesh
-  (0.63 ft for Gildehaus with 0.5 and 0.3 mm tetrahedra under the jet),
-  not the largest element's, which samples the elements' scatter (0.83
-  and 1.67 ft);
+  the mesh's vertices (summary.py), the same with 0.5 and 0.3 mm
+  tetrahedra under the jet (0.63 ft for Gildehaus), not the largest
+  element's, which samples the elements' scatter (0.83 and 1.67 ft). The
+  ranking is this rock mesh's: with 0.6 mm under the jet, or 4 mm away
+  from it, basalt's recovered margin is the larger (README.md: the 3D
+  margins lie within each other's mesh scatter); the test guards this
+  mesh's answer against change, not a converged ranking;
 - basaltBelowFt: basalt's recovered peak sigma1 stays below its ft;
 - basaltIntact: basalt has no broken joint;
 - badRemapRefused: remapDisplacement -0.5 is refused (non-zero exit, a
