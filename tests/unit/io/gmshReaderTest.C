@@ -613,6 +613,36 @@ TEST(gmshReader, corruptedBinaryNeverCrashes)
 
 // * * * * * * * * * * * * * * * * Bad input  * * * * * * * * * * * * * * * //
 
+// A coordinate that is not a finite number (NaN, inf): names the file,
+// the line, the node and the coordinate (it crashed the solver with a
+// floating-point trap in the elements' geometry), in both formats
+TEST(gmshReader, nonFiniteCoordinateError)
+{
+    tempDir dir;
+    const std::string file = dir/"nan.msh";
+    std::string text(square22);
+    text.replace(text.find("\n3 1 1 0.5"), 10, "\n3 1 nan 0.5");
+    writeFile(file, text);
+    const std::string msg = readError(file);
+    EXPECT_NE
+    (
+        msg.find(file + " line 17: node 3 coordinate y = nan: allowed finite"
+            " numbers"),
+        std::string::npos
+    ) << msg;
+
+    text = square41;
+    text.replace(text.find("\n0 1 0.5"), 8, "\n0 1 -inf");
+    writeFile(file, text);
+    const std::string msg2 = readError(file);
+    EXPECT_NE
+    (
+        msg2.find("node 40 coordinate z = -inf: allowed finite numbers"),
+        std::string::npos
+    ) << msg2;
+}
+
+
 // Missing file: names the file and what is allowed
 TEST(gmshReader, missingFileError)
 {

@@ -452,16 +452,43 @@ void readEntities(tokenizer& tok, rawMesh& raw, int minor, bool binary)
 }
 
 
+//- A node's coordinate k (0, 1, 2: x, y, z): a finite number (a NaN or
+//  an infinity reached the elements' geometry as a floating-point trap)
+double nodeCoordinate
+(
+    tokenizer& tok,
+    const bool binary,
+    const long tag,
+    const int k,
+    const char* what
+)
+{
+    const double v = binary ? tok.binary<double>(what) : tok.real(what);
+    if (!std::isfinite(v))
+    {
+        tok.fail
+        (
+            "node " + std::to_string(tag) + " coordinate "
+          + std::string(1, "xyz"[k]) + " = "
+          + (std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf"))
+          + ": allowed finite numbers"
+        );
+    }
+    return v;
+}
+
+
 void readNodes2(tokenizer& tok, rawMesh& raw)
 {
     const long n = tok.count("number of nodes");
     raw.nodeTags.reserve(raw.nodeTags.size() + n);
     for (long i = 0; i < n; ++i)
     {
-        raw.nodeTags.push_back(tok.integer("node tag"));
-        raw.x.push_back(tok.real("node x"));
-        raw.y.push_back(tok.real("node y"));
-        raw.z.push_back(tok.real("node z"));
+        const long tag = tok.integer("node tag");
+        raw.nodeTags.push_back(tag);
+        raw.x.push_back(nodeCoordinate(tok, false, tag, 0, "node x"));
+        raw.y.push_back(nodeCoordinate(tok, false, tag, 1, "node y"));
+        raw.z.push_back(nodeCoordinate(tok, false, tag, 2, "node z"));
     }
     tok.expect("$EndNodes");
 }
@@ -544,12 +571,12 @@ void readNodes4(tokenizer& tok, rawMesh& raw, int minor, bool binary)
             {
                 raw.nodeTags.push_back(tok.integer("node tag"));
             }
+            const long tag =
+                raw.nodeTags[raw.nodeTags.size() - (minor == 1 ? n - i : 1)];
             double c[3];
             for (int k = 0; k < 3; ++k)
             {
-                c[k] =
-                    binary ? tok.binary<double>("node coordinate")
-                  : tok.real("node coordinate");
+                c[k] = nodeCoordinate(tok, binary, tag, k, "node coordinate");
             }
             for (int k = 0; k < nParam; ++k)
             {
