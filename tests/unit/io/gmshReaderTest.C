@@ -206,6 +206,24 @@ std::string readError(const std::string& fileName)
 }
 
 
+//- Message of the ioError that reading base, with its first 'from'
+//  replaced by 'to', written to fileName, throws ("" if none)
+std::string editedReadError
+(
+    const std::string& fileName,
+    std::string base,
+    const std::string& from,
+    const std::string& to
+)
+{
+    const std::size_t at = base.find(from);
+    EXPECT_NE(at, std::string::npos) << "'" << from << "' not in the file";
+    if (at != std::string::npos) base.replace(at, from.size(), to);
+    writeFile(fileName, base);
+    return readError(fileName);
+}
+
+
 double cross2(const conformingMesh& m, int a, int b, int c)
 {
     return (m.x[b] - m.x[a])*(m.y[c] - m.y[a])
@@ -620,10 +638,8 @@ TEST(gmshReader, nonFiniteCoordinateError)
 {
     tempDir dir;
     const std::string file = dir/"nan.msh";
-    std::string text(square22);
-    text.replace(text.find("\n3 1 1 0.5"), 10, "\n3 1 nan 0.5");
-    writeFile(file, text);
-    const std::string msg = readError(file);
+    const std::string msg =
+        editedReadError(file, square22, "\n3 1 1 0.5", "\n3 1 nan 0.5");
     EXPECT_NE
     (
         msg.find(file + " line 17: node 3 coordinate y = nan: allowed finite"
@@ -631,10 +647,8 @@ TEST(gmshReader, nonFiniteCoordinateError)
         std::string::npos
     ) << msg;
 
-    text = square41;
-    text.replace(text.find("\n0 1 0.5"), 8, "\n0 1 -inf");
-    writeFile(file, text);
-    const std::string msg2 = readError(file);
+    const std::string msg2 =
+        editedReadError(file, square41, "\n0 1 0.5", "\n0 1 -inf");
     EXPECT_NE
     (
         msg2.find("node 40 coordinate z = -inf: allowed finite numbers"),
@@ -738,17 +752,11 @@ TEST(gmshReader, unknownVersionAndFormatErrors)
 {
     tempDir dir;
     const std::string file = dir/"version.msh";
-    std::string text(square22);
-    text.replace(text.find("2.2 0 8"), 7, "3.0 0 8");
-    writeFile(file, text);
-    std::string msg = readError(file);
+    std::string msg = editedReadError(file, square22, "2.2 0 8", "3.0 0 8");
     EXPECT_NE(msg.find(file + " line 2: format version 3.0 not supported: "
         "allowed 2.2, 4.0, 4.1"), std::string::npos) << msg;
 
-    text = square22;
-    text.replace(text.find("2.2 0 8"), 7, "2.2 1 8");
-    writeFile(file, text);
-    msg = readError(file);
+    msg = editedReadError(file, square22, "2.2 0 8", "2.2 1 8");
     EXPECT_NE(msg.find(file + " line 2: binary format 2.2 not supported: "
         "allowed ASCII 2.2, 4.0, 4.1 or binary 4.1"), std::string::npos) << msg;
 
@@ -768,31 +776,22 @@ TEST(gmshReader, inconsistentContentErrors)
 {
     tempDir dir;
     const std::string file = dir/"bad.msh";
-    std::string text(square22);
-    text.replace(text.find("8 2 2 10 2 2 3 5"), 16, "8 2 2 10 2 2 3 7");
-    writeFile(file, text);
-    std::string msg = readError(file);
+    std::string msg = editedReadError
+    (
+        file, square22, "8 2 2 10 2 2 3 5", "8 2 2 10 2 2 3 7"
+    );
     EXPECT_NE(msg.find(file + " line 30: element refers to node tag 7: "
         "allowed only tags defined in $Nodes"), std::string::npos) << msg;
 
-    text = square22;
-    text.replace(text.find("5 0.5 0.5 0.5"), 13, "5 0.5 0.5 0.7");
-    writeFile(file, text);
-    msg = readError(file);
+    msg = editedReadError(file, square22, "5 0.5 0.5 0.5", "5 0.5 0.5 0.7");
     EXPECT_NE(msg.find("not in the x-y plane: z ranges from 0.5 to 0.7: "
         "allowed only constant z"), std::string::npos) << msg;
 
-    text = square22;
-    text.replace(text.find("5 0.5 0.5 0.5"), 13, "5 0.5 0 0.5");
-    writeFile(file, text);
-    msg = readError(file);
+    msg = editedReadError(file, square22, "5 0.5 0.5 0.5", "5 0.5 0 0.5");
     EXPECT_NE(msg.find(file + " line 28: triangle of zero area"),
         std::string::npos) << msg;
 
-    text = square41;
-    text.replace(text.find("2 6 10 90"), 9, "2 7 10 90");
-    writeFile(file, text);
-    msg = readError(file);
+    msg = editedReadError(file, square41, "2 6 10 90", "2 7 10 90");
     EXPECT_NE(msg.find("$Nodes header gives 7 nodes but the blocks hold 6"),
         std::string::npos) << msg;
 }
