@@ -338,7 +338,7 @@ fdem::solid::~solid() = default;
 namespace
 {
     //- The state format; a change of the list below changes it
-    const char* const stateVersion = "fdemSolidState 1";
+    const char* const stateVersion = "fdemSolidState 2";
 }
 
 
@@ -358,6 +358,7 @@ void fdem::solid::transferState(Archive& ar)
     ar(nSteps_);
     ar(energy_);
     ar(fractureStep_);
+    ar(releasedStep_);
     ar(dtCriticalContact_);
     ar.section("joints");
     ar(jointPairState_);
@@ -717,6 +718,7 @@ std::array<double, 3> fdem::solid::computeForces()
     // Joints: pair forces, then gather per node
     double Wj = 0;
     fractureStep_ = 0;
+    releasedStep_ = 0;
     if (flow_) flow_->setElementAlphaP(elementAlphaP_);
     if (d.nJoints_ > 0)
     {
@@ -746,7 +748,7 @@ std::array<double, 3> fdem::solid::computeForces()
         const auto* e1 = dynamic_cast<const elasticJoint*>(L[1]);
         const auto* c0 = dynamic_cast<const cohesiveJoint*>(L[0]);
         const auto* c1 = dynamic_cast<const cohesiveJoint*>(L[1]);
-        std::array<double, 3> r;
+        std::array<double, 4> r;
         if (e0 && e1)
         {
             const elasticJoint* E[2] = {e0, e1};
@@ -763,6 +765,7 @@ std::array<double, 3> fdem::solid::computeForces()
         }
         Wj = r[0];
         fractureStep_ = r[1];
+        releasedStep_ = r[3];
         if (r[2] > 0) recordBreaking<Dim>();
         jointGather<Dim>(d, jointForce_, f_);
     }
@@ -1255,7 +1258,7 @@ void fdem::solid::stepDim(const double dt)
     energy_.elasticElements = w[0];
     energy_.elasticJoints = w[2];
     energy_.contact = wc[0];
-    energy_.dissipated += fractureStep_;
+    energy_.dissipated += fractureStep_ + releasedStep_;
     energy_.fracture += fractureStep_;
     if constexpr (Relax)
     {

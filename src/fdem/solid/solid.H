@@ -569,6 +569,10 @@ private:
         //- Fracture dissipation of the last force evaluation [J]
         double fractureStep_ = 0;
 
+        //- Compression energy the joints breaking in the last force
+        //  evaluation held, released (dissipated, not fracture) [J]
+        double releasedStep_ = 0;
+
         //- Pore pressure: any material has it; alpha p per element at the
         //  last force evaluation
         bool poroActive_ = false;

@@ -182,7 +182,8 @@ def penetration(name):
 
 for name, what, bound in (
         ('collision100Elastic', 'elastic joints (contact only)', 1e-3),
-        ('collision100Cohesive', 'cohesive joints (the fragments shatter)', 0.2)):
+        ('collision100Cohesive', 'cohesive joints (the fragments shatter)', 0.02),
+        ('collision100CohesiveStiff', 'cohesive joints, contact kc = 10 E', 0.02)):
     if not ranOk(name):
         continue
     drift, scale, finite, e = energy(name)
@@ -192,12 +193,14 @@ for name, what, bound in (
     gain = (max(r['balance'] for r in e) - e[0]['balance'])/scale
     # Penetration asserted for intact fragments only: once they shatter
     # the first faces' nodes slide past each other (README: unsound)
-    penOk = pen < 0.02*h or name.endswith('Cohesive')
+    shatter = 'Cohesive' in name
+    penOk = pen < 0.02*h or shatter
     c.true(name, finite and drift <= bound and penOk and v <= 500,
            f'two fragments closing at 100 m/s, {what}: energy balance change '
            f'{100*drift:.3g} % of the initial kinetic energy {scale:.4g} J (largest gain '
-           f'{100*gain:.3g} %; bound {100*bound:g} %), peak penetration {pen/h:.3g} h '
-           f'(bound 0.02 h{" not asserted" if name.endswith("Cohesive") else ""}, written every 0.1 us), fastest written node {v:.3g} m/s '
+           f'{100*gain:.3g} %, at the end {100*(e[-1]["balance"] - e[0]["balance"])/scale:.3g} %; '
+           f'bound {100*bound:g} %), peak penetration {pen/h:.3g} h '
+           f'(bound 0.02 h{" not asserted" if shatter else ""}, written every 0.1 us), fastest written node {v:.3g} m/s '
            f'(bound 500), {n} broken joints, all finite {finite}')
 
 # Refused inputs

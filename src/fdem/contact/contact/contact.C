@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace
@@ -284,29 +286,34 @@ void fdem::contact::buildPairs()
     }
     const int nP = int(pairs_.size());
 
-    // History of the pairs that stay: merge of two sorted lists, O(n)
+    // History and reference energy of the pairs that stay: merge of two
+    // sorted lists, O(n); a new pair's reference is set when first
+    // evaluated
     constexpr int nH = 2*4*3;
-    if (model_->hasHistory())
+    const bool keepHistory =
+        model_->hasHistory() && history_.size() == old.size()*nH;
+    const bool keepEntry = entryEnergy_.size() == old.size();
+    std::vector<double> h(model_->hasHistory() ? size_t(nP)*nH : 0, 0.0);
+    std::vector<double> w(nP, std::numeric_limits<double>::quiet_NaN());
+    size_t o = 0;
+    for (int p = 0; p < nP; ++p)
     {
-        std::vector<double> h(size_t(nP)*nH, 0.0);
-        if (history_.size() == old.size()*nH)
+        while (o < old.size() && old[o] < pairs_[p]) ++o;
+        if (o < old.size() && old[o] == pairs_[p])
         {
-            size_t o = 0;
-            for (int p = 0; p < nP; ++p)
+            if (keepHistory)
             {
-                while (o < old.size() && old[o] < pairs_[p]) ++o;
-                if (o < old.size() && old[o] == pairs_[p])
-                {
-                    std::copy
-                    (
-                        history_.begin() + o*nH, history_.begin() + (o + 1)*nH,
-                        h.begin() + size_t(p)*nH
-                    );
-                }
+                std::copy
+                (
+                    history_.begin() + o*nH, history_.begin() + (o + 1)*nH,
+                    h.begin() + size_t(p)*nH
+                );
             }
+            if (keepEntry) w[p] = entryEnergy_[o];
         }
-        history_.swap(h);
     }
+    history_.swap(h);
+    entryEnergy_.swap(w);
     elementSlotStart_.assign(nE + 1, 0);
     for (const auto& p : pairs_)
     {
@@ -398,6 +405,40 @@ std::array<double, 2> fdem::contact::addForces
                 std::fill(&in.history[0][0][0], &in.history[0][0][0] + 24, 0.0);
             }
             model.pair(D, in, out);
+
+            // A pair that entered overlapping (see contact.H): potential
+            // g(W) = (W - W_r)^2/(W + W_r), W_r the least W since it
+            // entered, force -g'(W) grad W; W_r = 0 for the others
+            double& Wr = entryEnergy_[p];
+            if (std::isnan(Wr)) Wr = out.energy;
+            if (Wr > 0)
+            {
+                const double W = out.energy;
+                if (W <= Wr)
+                {
+                    Wr = W;
+                    out = contactPairOutput();
+                    std::copy
+                    (
+                        &in.history[0][0][0], &in.history[0][0][0] + 24,
+                        &out.history[0][0][0]
+                    );
+                }
+                else
+                {
+                    const double s = (W - Wr)*(W + 3*Wr)/((W + Wr)*(W + Wr));
+                    for (int k = 0; k < nv; ++k)
+                    {
+                        for (int c = 0; c < D; ++c)
+                        {
+                            out.fa[k][c] *= s;
+                            out.fb[k][c] *= s;
+                        }
+                    }
+                    out.frictionPower *= s;
+                    out.energy = (W - Wr)*(W - Wr)/(W + Wr);
+                }
+            }
             if (h) std::copy(&out.history[0][0][0], &out.history[0][0][0] + 24, h);
             const size_t sa = size_t(2*p)*nv, sb = size_t(2*p + 1)*nv;
             for (int k = 0; k < nv; ++k)

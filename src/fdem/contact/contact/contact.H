@@ -22,11 +22,25 @@ Description
         intact body touching at a vertex or an edge, which overlap only by
         the joints' elastic play. Once the joints around the point break,
         the pair may touch. The two elements of a broken joint are never
-        excluded: contact takes over at once from a joint that breaks
-        closed (in shear under compression); excluded until the crack
-        had grown round their points, they would pass through each other
-        and then meet deep in overlap (the energy blow-up of crushed
-        samples).
+        excluded: contact takes over from a joint that breaks closed (in
+        shear under compression) as its faces close; excluded until the
+        crack had grown round their points, they would pass through each
+        other and then meet deep in overlap (the energy blow-up of
+        crushed samples).
+      - a pair that enters already overlapping is not a spring
+        released: the two elements of a joint that breaks closed, and
+        two elements of one body around a point whose joints have just
+        broken, overlap by the joints' elastic play, a penalty's model
+        error whose energy the joints held (released when they broke,
+        fdem::jointKernel). Such a pair enters with its penalty energy
+        W_0 as its reference W_r (then the least W since it entered) and
+        the potential g(W) = (W - W_r)^2/(W + W_r): zero at W_r with zero
+        slope, so the force -g'(W) grad W grows from nothing as the pair
+        closes further (a full force at once pumps energy every step the
+        pair chatters about W_r), and approaches the full one, W - 3 W_r
+        + ..., beyond. Released at once, these overlaps made two
+        fragments shattering at 100 m/s gain 14 % of their impact energy
+        (tests/cases/extremes), and more the stiffer the contact.
 
     Assembly without atomics: every candidate pair writes its node forces
     into its own slot of a pair buffer (parallel over pairs), then every
@@ -101,6 +115,11 @@ class contact
     //- Per-pair model history (24 doubles a pair), carried over
     //  re-detections for the pairs that stay
     std::vector<double> history_;
+
+    //- Per-pair reference energy W_r of a pair that entered overlapping
+    //  (0: none; NaN: a new pair, set at its first evaluation), carried
+    //  over re-detections for the pairs that stay
+    std::vector<double> entryEnergy_;
 
     //- Pairs touching at the last evaluation
     int nTouching_;
@@ -187,6 +206,7 @@ public:
             ar(elementSlotStart_);
             ar(elementSlot_);
             ar(history_);
+            ar(entryEnergy_);
             ar(nTouching_);
             ar(pairsDetection_);
             for (auto& b : buf_) b.resize(size_t(pairs_.size())*2*(dim_ + 1));
@@ -206,6 +226,10 @@ public:
 
         //- Pairs that touched at the last addForces()
         int nTouching() const { return nTouching_; }
+
+        //- Reference energies W_r of the pairs (pairs() order): 0 for a
+        //  pair that entered without overlap
+        const std::vector<double>& entryEnergy() const { return entryEnergy_; }
 
         //- Wall time in the search since the start of this run [s]
         double searchWall() const { return searchWall_; }

@@ -70,11 +70,16 @@ struct jointKernelData
 
 //- Pass 1: pair forces into buf; returns the joint elastic energy, the
 //  energy dissipated by damage in this evaluation (incl. the stored energy
-//  of joints breaking now) and the number of joints breaking now. A joint
-//  breaks when one of its pairs reaches D >= 1; it then transmits nothing
-//  from this evaluation on and its stored energy counts as dissipated.
+//  of joints breaking now, less its compression), the number of joints
+//  breaking now and the compression energy they held. A joint breaks when
+//  one of its pairs reaches D >= 1; it then transmits nothing from this
+//  evaluation on and its stored energy is released: dissipated, its
+//  compression not as fracture. The contact that takes over does not
+//  take that energy over (fdem::contact: a pair enters with its overlap
+//  as its reference), since released as a spring it made shattering
+//  fragments gain energy, the more the stiffer the contact.
 template<int Dim, class Law>
-inline std::array<double, 3> jointPairForces
+inline std::array<double, 4> jointPairForces
 (
     const discretisation& d,
     const Law* const* laws,
@@ -92,10 +97,10 @@ inline std::array<double, 3> jointPairForces
     double* bz = buf[2].data();
     constexpr int nv = Dim + 1;
 
-    return chunkedLoop<3>
+    return chunkedLoop<4>
     (
         d.nJoints_,
-        [&](const int j, std::array<double, 3>& acc)
+        [&](const int j, std::array<double, 4>& acc)
         {
             if (in.broken && in.broken[j])
             {
@@ -167,9 +172,8 @@ inline std::array<double, 3> jointPairForces
             if (brokenPair >= 0)
             {
                 // Broken now: nothing transmitted, stored energy released
-                // as dissipation, but for its compression: the contact
-                // takes that over (booked once, as the contact's and the
-                // motion's)
+                // as dissipation, its compression (a penalty's, not a
+                // crack's) apart
                 for (int p = 0; p < Dim; ++p)
                 {
                     const int s = j*Dim + p;
@@ -184,8 +188,13 @@ inline std::array<double, 3> jointPairForces
                         law.mode(in.state[j*Dim + brokenPair])
                     );
                 }
-                acc[1] += w*(diss + e - std::min(std::max(eCompression, 0.0), std::max(e, 0.0)));
+                const double eC = w*std::min
+                (
+                    std::max(eCompression, 0.0), std::max(e, 0.0)
+                );
+                acc[1] += w*(diss + e) - eC;
                 acc[2] += 1;
+                acc[3] += eC;
             }
             else
             {

@@ -134,8 +134,8 @@ public:
     virtual double maxPenalty() const = 0;
 
     //- Stored energy per area [J/m^2] of the pair's compression (opening
-    //  delta.n < 0): what the contact takes over when the joint breaks
-    //  closed, so not dissipated then (laws that can break)
+    //  delta.n < 0): released, not as fracture, when the joint breaks
+    //  closed (laws that can break)
     virtual double compressionEnergy
     (
         const double delta[3],
