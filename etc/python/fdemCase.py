@@ -12,6 +12,7 @@ number a pattern captures.
 import glob
 import os
 import re
+from collections.abc import Mapping
 
 
 # ------------------------------------------------------------------ tables
@@ -111,6 +112,51 @@ def read_vtu(path):
     r.SetFileName(path)
     r.Update()
     return r.GetOutput()
+
+
+class _vtuArrays(Mapping):
+    """The arrays of a .vtu, each turned into a list when first asked for"""
+
+    def __init__(self, arrays):
+        self._arrays = arrays
+        self._lists = {}
+
+    def __getitem__(self, name):
+        if name not in self._lists:
+            v = self._arrays[name]
+            self._lists[name] = list(map(tuple, v.tolist())) if v.ndim > 1 else v.tolist()
+        return self._lists[name]
+
+    def __iter__(self):
+        return iter(self._arrays)
+
+    def __len__(self):
+        return len(self._arrays)
+
+
+def vtu_arrays(path):
+    """A .vtu as plain lists by the names its XML uses: 'Points' (tuples),
+    'connectivity', 'offsets' (each cell's end), 'types', every point and
+    cell array (tuples where it has several components) and the field
+    data ('TimeValue'); read by VTK's XML reader, each list made when
+    first used"""
+    import numpy as np
+    g = read_vtu(path)
+    out = {}
+    if g.GetPoints() is not None:
+        out['Points'] = _np(g.GetPoints().GetData())
+    cells = g.GetCells()
+    some = cells is not None and g.GetNumberOfCells() > 0
+    empty = np.zeros(0, dtype=int)
+    out['connectivity'] = _np(cells.GetConnectivityArray()) if some else empty
+    out['offsets'] = _np(cells.GetOffsetsArray())[1:] if some else empty
+    out['types'] = _np(g.GetCellTypesArray()) if some else empty
+    for data in (g.GetPointData(), g.GetCellData(), g.GetFieldData()):
+        for k in range(data.GetNumberOfArrays()):
+            a = data.GetAbstractArray(k)
+            if a is not None and a.IsNumeric():
+                out[a.GetName()] = _np(a)
+    return _vtuArrays(out)
 
 
 def _np(a):

@@ -16,7 +16,6 @@ results(case) returns the numbers as a dict (used by the case tests).
 import glob
 import os
 import re
-import struct
 import sys
 
 
@@ -32,29 +31,8 @@ def table(case, name):
 
 
 def read_vtu(path):
-    """Points and cell data of a VTK XML .vtu (ascii or raw appended)."""
-    data = open(path, 'rb').read()
-    head, _, app = data.partition(b'<AppendedData encoding="raw">')
-    head = head.decode('latin-1')
-    start = app.find(b'_') + 1 if app else 0
-    out = {}
-    for m in re.finditer(r'<DataArray([^>]*)>([^<]*)', head):
-        attrs = dict(re.findall(r'(\w+)="([^"]*)"', m.group(1)))
-        name = attrs.get('Name', '')
-        typ = attrs.get('type', 'Float64')
-        nc = int(attrs.get('NumberOfComponents', '1'))
-        fmt = {'Float64': 'd', 'Float32': 'f', 'Int32': 'i', 'Int64': 'q',
-               'UInt8': 'B', 'UInt32': 'I', 'UInt64': 'Q'}[typ]
-        if attrs.get('format') == 'appended':
-            o = start + int(attrs['offset'])
-            nbytes = struct.unpack('<Q', app[o:o + 8])[0]
-            vals = struct.unpack('<%d%s' % (nbytes // struct.calcsize(fmt), fmt),
-                                 app[o + 8:o + 8 + nbytes])
-        else:
-            vals = [float(v) for v in m.group(2).split()]
-        out[name] = [tuple(vals[i:i + nc]) for i in range(0, len(vals), nc)] \
-            if nc > 1 else list(vals)
-    return out
+    """Points, cells and arrays of a .vtu as lists (fdemCase.vtu_arrays)"""
+    return fdemCase.vtu_arrays(path)
 
 
 def last_cracks_vtu(case):
