@@ -358,7 +358,6 @@ void fdem::solid::transferState(Archive& ar)
     ar(nSteps_);
     ar(energy_);
     ar(fractureStep_);
-    ar(releasedStep_);
     ar(dtCriticalContact_);
     ar.section("joints");
     ar(jointPairState_);

@@ -227,10 +227,6 @@ public:
         //- Pairs that touched at the last addForces()
         int nTouching() const { return nTouching_; }
 
-        //- Reference energies W_r of the pairs (pairs() order): 0 for a
-        //  pair that entered without overlap
-        const std::vector<double>& entryEnergy() const { return entryEnergy_; }
-
         //- Wall time in the search since the start of this run [s]
         double searchWall() const { return searchWall_; }
 
