@@ -338,7 +338,7 @@ fdem::solid::~solid() = default;
 namespace
 {
     //- The state format; a change of the list below changes it
-    const char* const stateVersion = "fdemSolidState 2";
+    const char* const stateVersion = "fdemSolidState 3";
 }
 
 

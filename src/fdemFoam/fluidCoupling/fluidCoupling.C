@@ -7,6 +7,8 @@
 #include "fdemProperties.H"
 #include "immersedBodyForce.H"
 #include "poreFlow.H"
+#include "regionSplit.H"
+#include "syncTools.H"
 
 #include <algorithm>
 #include <cmath>
@@ -167,6 +169,87 @@ Foam::scalar Foam::fluidCoupling::cellSize(const label c, const int dim) const
 }
 
 
+Foam::boolList Foam::fluidCoupling::openWater
+(
+    const volScalarField& alpha
+) const
+{
+    constexpr scalar solidAlpha = 0.5;
+    const scalarField& a = alpha.primitiveField();
+    const labelUList& own = mesh_.faceOwner();
+    const labelUList& nei = mesh_.faceNeighbour();
+    const label nInternal = mesh_.nInternalFaces();
+
+    // Solid cells part the water into bodies
+    boolList blocked(mesh_.nFaces(), false);
+    for (label f = 0; f < nInternal; ++f)
+    {
+        blocked[f] = a[own[f]] >= solidAlpha || a[nei[f]] >= solidAlpha;
+    }
+    scalarField nbrA;
+    syncTools::swapBoundaryCellList(mesh_, a, nbrA);
+    for (label f = nInternal; f < mesh_.nFaces(); ++f)
+    {
+        blocked[f] =
+            a[own[f]] >= solidAlpha || nbrA[f - nInternal] >= solidAlpha;
+    }
+    const regionSplit bodies(mesh_, blocked);
+
+    // A body is open where it reaches an inlet or outlet; the largest is
+    // too (a closed box of water)
+    boolList open(bodies.nRegions(), false);
+    scalarList volume(bodies.nRegions(), Zero);
+    forAll(a, c)
+    {
+        if (a[c] < solidAlpha)
+        {
+            volume[bodies[c]] += mesh_.V()[c];
+        }
+    }
+    for (const polyPatch& pp : mesh_.boundaryMesh())
+    {
+        if (pp.type() != polyPatch::typeName)
+        {
+            continue;
+        }
+        for (label i = 0; i < pp.size(); ++i)
+        {
+            const label c = own[pp.start() + i];
+            if (a[c] < solidAlpha)
+            {
+                open[bodies[c]] = true;
+            }
+        }
+    }
+    if (Pstream::parRun())
+    {
+        Pstream::listCombineGather(open, orEqOp<bool>());
+        Pstream::listCombineScatter(open);
+        Pstream::listCombineGather(volume, plusEqOp<scalar>());
+        Pstream::listCombineScatter(volume);
+    }
+    label largest = -1;
+    forAll(volume, r)
+    {
+        if (volume[r] > 0 && (largest < 0 || volume[r] > volume[largest]))
+        {
+            largest = r;
+        }
+    }
+    if (largest >= 0)
+    {
+        open[largest] = true;
+    }
+
+    boolList cellOpen(a.size(), false);
+    forAll(a, c)
+    {
+        cellOpen[c] = a[c] < solidAlpha && open[bodies[c]];
+    }
+    return cellOpen;
+}
+
+
 Foam::scalar Foam::fluidCoupling::midPlane() const
 {
     return 0.5*(mesh_.bounds().min().z() + mesh_.bounds().max().z());
@@ -255,8 +338,18 @@ void Foam::fluidCoupling::loadFaces
     // 2. The fluid half a cell outside the face (count, alphaSolid, p and
     //    the viscous traction), and whether there is solid again a cell
     //    further out (count, alphaSolid)
-    constexpr int nSampled = 8;
+    //    (and whether the sample is open water: 1, or a pocket: 0)
+    constexpr int nSampled = 9;
     std::vector<scalar> sample(nSampled*nFaces, 0);
+    // A pocket of water closed off by solid (a cell of an opening crack
+    // under an overhanging fragment) is not the jet's water: an
+    // incompressible fluid there takes whatever pressure the walls'
+    // motion demands (measured: -16 to +250 MPa in one step in a cell of
+    // alphaSolid 0.48 under one of 0.79, 0.3 mm deep, waterJet2D coarse
+    // at 98 us; the crack flow, its mouth held there, then drove the
+    // fragments apart). It loads its faces (a gap's vapour holds a piece
+    // back: tests/cases/cavitation) but is no crack's mouth
+    const boolList open(openWater(alpha));
     std::vector<label> sampleCell(nFaces, -1);
     for (label f = 0; f < nFaces; ++f)
     {
@@ -272,6 +365,7 @@ void Foam::fluidCoupling::loadFaces
             const vector viscous = rhoFluid_*nu*((G + G.T()) & n);
             out[0] = 1;
             out[1] = alpha[s];
+            out[8] = open[s];
             out[2] = p[s];
             out[3] = viscous.x();
             out[4] = viscous.y();
@@ -325,8 +419,12 @@ void Foam::fluidCoupling::loadFaces
         // The water pressure of the face: the boundary condition of the
         // flow in the rock's pores and cracks, whose water comes from this
         // cell (-1: another processor's)
-        solid.addWetted(face.nodes, dim, pAbs);
-        if (massExchange_ && solid.flowPtr())
+        const bool pocket = in[8]/nS < 0.5;
+        if (!pocket)
+        {
+            solid.addWetted(face.nodes, dim, pAbs);
+        }
+        if (!pocket && massExchange_ && solid.flowPtr())
         {
             wettedCell_.push_back(sampleCell[f]);
             for (int k = 0; k < dim; ++k)
@@ -1172,6 +1270,61 @@ void Foam::fluidCoupling::transferState(Archive& ar)
     ar(skip_);
     ar(callsSinceMap_);
     ar(nCracksAtMap_);
+
+    // The fragments carried as particles and the fluid's reaction to
+    // them, which the next fluid step takes (without them a restart
+    // mapped the carried pieces back into alphaSolid: the fluid met a
+    // body at 157 m/s where there was none and went to 1e6 m/s)
+    ar.section("carriedFragments");
+    ar(unresolvedElement_);
+    ar(nUnresolved_);
+    ar(nUnresolvedAtMap_);
+    ar(unresolvedVolume_);
+    const vector& F = unresolvedForce_;
+    std::array<double, 3> force{{F.x(), F.y(), F.z()}};
+    ar(force);
+    unresolvedForce_ = vector(force[0], force[1], force[2]);
+    const bool dragFields =
+        mesh_.foundObject<volScalarField>("fragmentDrag")
+     && mesh_.foundObject<volVectorField>("fragmentDragSource");
+    std::vector<scalar> drag;
+    std::vector<std::array<double, 3>> dragSource;
+    if (dragFields)
+    {
+        const volScalarField& K =
+            mesh_.lookupObject<volScalarField>("fragmentDrag");
+        const volVectorField& S =
+            mesh_.lookupObject<volVectorField>("fragmentDragSource");
+        for (const label c : dragCells_)
+        {
+            drag.push_back(K[c]);
+            dragSource.push_back({{S[c].x(), S[c].y(), S[c].z()}});
+        }
+    }
+    ar(dragCells_);
+    ar(drag);
+    ar(dragSource);
+    if (drag.size() != dragCells_.size() || dragSource.size() != drag.size())
+    {
+        throw fdem::error("the fluid coupling's state: the carried"
+            " fragments' drag and its cells differ in number (a state cut"
+            " short or of another version)");
+    }
+    dragCellSet_.clear();
+    dragCellSet_.insert(dragCells_.begin(), dragCells_.end());
+    if (dragFields)
+    {
+        volScalarField& K =
+            mesh_.lookupObjectRef<volScalarField>("fragmentDrag");
+        volVectorField& S =
+            mesh_.lookupObjectRef<volVectorField>("fragmentDragSource");
+        for (size_t j = 0; j < dragCells_.size(); ++j)
+        {
+            K[dragCells_[j]] = drag[j];
+            const std::array<double, 3>& Sj = dragSource[j];
+            S[dragCells_[j]] = vector(Sj[0], Sj[1], Sj[2]);
+        }
+    }
 
     // The cell labels are this processor's: the same mesh and
     // decomposition only (the count and the sum of the cell centres tell

@@ -28,7 +28,14 @@ Description
        sample point is not in the fluid mesh, or lies in solid (alphaSolid
        >= 0.5: a closed crack, a face against another fragment), is not
        wetted and gets nothing; so fluid reaches open cracks and pores but
-       not closed ones. Detached fragments are carried the same way.
+       not closed ones. A face in a pocket of water that solid closes off
+       from the open water (not joined through water cells to an inlet,
+       an outlet or the largest body of water: openWater()) is loaded
+       but is no mouth of the rock's pore and crack water: a pocket's
+       incompressible water takes whatever pressure its walls' motion
+       demands (-16 to +250 MPa in one step in the coarse waterJet2D,
+       whose crack water, held at it, drove the fragments apart).
+       Detached fragments are carried the same way.
     2. solid -> fluid: alphaSolid and Usolid are mapped onto the fluid mesh
        by a run-time selected solidToFluidMapping (conservative).
 
@@ -325,6 +332,12 @@ class fluidCoupling
 
         //- The size of fluid cell c (2D: of its cross-section) [m]
         scalar cellSize(const label c, const int dim) const;
+
+        //- The cells of open water: water cells (alphaSolid below 0.5)
+        //  joined through water cells to an open boundary of the fluid
+        //  (a patch of type patch: an inlet or outlet) or to the largest
+        //  body of water; a pocket closed off by solid is not
+        boolList openWater(const volScalarField& alpha) const;
 
         //- The fluid mesh's mid-plane z, where a 2D solid is sampled
         scalar midPlane() const;

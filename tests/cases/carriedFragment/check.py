@@ -26,6 +26,12 @@ Checks:
 - resolvedKeepsIt: with unresolvedCells 0 it stays in the immersed body
   to the end (no row carried, mapped volume 2.0125e-8 within 1e-4,
   measured 1.5e-5);
+- restartKeepsItCarried, restartSameEnd: a run writing at 200 us too,
+  restarted there while the piece is carried: every row after the
+  restart carried, the mapped volume the plate's (within 1e-6), and the
+  piece's displacement at 400 us the one-go run's within 1e-7 relative
+  (the fluid restarts from fields written to 10 digits: measured equal
+  to the digits written in y, 1.2e-9 relative in x);
 - badUnresolvedRefused: unresolvedCells -1 stops with a FatalIOError
   naming the entry, the value and what is allowed.
 """
@@ -91,6 +97,21 @@ r = history(os.path.join(run, 'resolved'))
 c.true('resolvedKeepsIt', all(x[2] == 0 for x in r),
        f'carried rows with unresolvedCells 0: {sum(x[2] > 0 for x in r)}')
 c.close('resolvedMapped', r[-1][3], Vplate + Vpiece, 1e-4)
+
+# Restarted at 200 us while the piece is carried (its carried state and
+# the fluid's reaction to it are in the solid's state): it stays out of
+# the immersed body through the restart, and ends where the run in one go
+# ends (the fluid restarts from fields written to 10 digits: measured
+# equal to the digits written in y, 1.2e-9 relative in x)
+g, rs = history(os.path.join(run, 'oneGo')), history(os.path.join(run, 'restarted'))
+after = [x for x in rs if x[0] > 2e-4 + 1e-12]
+c.true('restartKeepsItCarried',
+       len(after) > 0 and all(x[2] == 1 and abs(x[3] - Vplate) <= 1e-6 * Vplate
+                              for x in after),
+       f'{len(after)} rows after the restart: carried in '
+       f'{sum(x[2] == 1 for x in after)}, mapped volume the plate\'s (2e-8, '
+       f'within 1e-6) in {sum(abs(x[3] - Vplate) <= 1e-6 * Vplate for x in after)}')
+c.close('restartSameEnd', rs[-1][1], g[-1][1], 1e-7)
 
 c.refused('badUnresolvedRefused', os.path.join(run, 'badUnresolved'),
           'log.ibPimpleFoam',

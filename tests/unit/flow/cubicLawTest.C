@@ -22,6 +22,12 @@ Description
         converges to it within 1e-6, the laminar law's flow being 4-60
         times more; the turbulent limit is Bernoulli's speed;
       - a dry crack (not connected to water) carries none;
+      - cavitation: a wet crack opened at once (by 1.5 times its
+        aperture) behind its mouth is vapour at pMin and draws, in the
+        first step, T/dx (p0 - pMin) through the mouth segment (1e-6;
+        without the floor over 100 times that), refills to the opened
+        volume at p0 (1e-6), the water counted through the mouth the
+        rock's change of water to 1e-10;
       - the water the fluid gives: the water exchanged at the wetted and
         fixed-pressure points (their storage and their flux, per point)
         sums to the inflow, the change of the water in the rock, to
@@ -332,4 +338,84 @@ TEST(cubicLaw, exchangedWaterIsTheInflow)
         worst, f.statistics().inflow, counted);
     EXPECT_LT(worst, 1e-12);
     EXPECT_GT(f.statistics().inflow, 0);
+}
+
+
+TEST(cubicLaw, emptiedCrackCavitates)
+{
+    // A wet crack at p0, its far end closed, opened at once by dy: its
+    // water cannot follow, the crack behind the mouth is vapour at pMin
+    // and draws water through the mouth's segment at the rate (p0 - pMin)
+    // allows, T/dx (p0 - pMin), T = (w + dy)^3/(12 mu); it refills to p0.
+    const double L = 0.01, h = 0.001, w = 20e-6, dy = 30e-6, p0 = 1e6;
+    const double dx = L/10, dt = 1e-7;
+    auto run = [&](const double pMin, double& firstInflow, double& refilled,
+                   double& worstWater, double& pEnd)
+    {
+        strip s(L, h, 10, w);
+        s.flow.fluid.pMin = pMin;
+        fdem::poreFlow f(s.d, s.flow, s.elementMaterial, s.materials, {}, {});
+        const std::vector<double> cracked = s.midLineCracked(L);
+        const int n0 = nodeOfPoint(s.d, pointAt(s.mesh, 0, 0));
+        f.addWetted(&n0, 1, p0);
+        f.update(s.x);
+        f.solve(s.x, 1e3, cracked);
+        const double W0 = f.statistics().stored, in0 = f.statistics().inflow;
+        f.clearExchanged();
+
+        const int nv = 3;
+        for (int e = 0; e < s.d.nElements_; ++e)
+        {
+            double yc = 0;
+            for (int r = 0; r < nv; ++r) yc += s.d.X0_[1][e*nv + r]/nv;
+            for (int q = 0; q < nv; ++q)
+            {
+                const int n = e*nv + q;
+                if (yc > 0 && std::abs(s.d.X0_[1][n]) < 1e-12) s.x[1][n] = dy;
+            }
+        }
+        f.update(s.x);
+        f.solve(s.x, dt, cracked);
+        firstInflow = f.statistics().inflow - in0;
+        worstWater = 0;
+        for (int k = 0; k < 400; ++k)
+        {
+            f.solve(s.x, k < 200 ? dt : 1e-3, cracked);
+            // The water counted through the mouth (its storage and its
+            // flux, point by point) against the rock's change of water
+            const std::vector<double>& ex = f.exchanged();
+            const double through = std::accumulate(ex.begin(), ex.end(), 0.0);
+            const double dW = f.statistics().stored - W0;
+            worstWater = std::max(worstWater, std::abs(through - dW)/std::abs(dW));
+        }
+        refilled = f.statistics().stored - W0;
+        pEnd = f.pointPressure(pointAt(s.mesh, L, 0));
+    };
+
+    const double mu = fdem::flowSettings().fluid.viscosity;
+    const double Kf = fdem::flowSettings().fluid.bulkModulus;
+    const double pMin = -1e5;
+    double in1, refill, water, pEnd;
+    run(pMin, in1, refill, water, pEnd);
+    // The first step: the mouth's own share of the opening (dx dy/2, its
+    // storage at p0 with it) and the flow through its segment
+    const double T = std::pow(w + dy, 3)/(12*mu);
+    const double mouthShare = dx*dy/2 + dx*dy/(2*Kf)*p0;
+    const double flowed = in1 - mouthShare, expected = dt*T/dx*(p0 - pMin);
+    double inFree, refillFree, waterFree, pEndFree;
+    run(-1e300, inFree, refillFree, waterFree, pEndFree);
+    // Refilled: the opened volume L dy and the storage at p0 of it
+    const double filledExpect = L*dy + L*dy/Kf*p0;
+    std::printf("  emptied crack: first step drew %.6e m^2 through the mouth, "
+        "dt T/dx (p0 - pMin) = %.6e (rel. %.1e); without cavitation %.3e "
+        "(%.0f times); refilled %.9e m^2 against L dy (1 + p0/K_f) = %.9e, "
+        "p at the far end %.6e Pa (p0 %.0e); water through the mouth the "
+        "rock's change to %.1e\n",
+        flowed, expected, flowed/expected - 1, inFree - mouthShare,
+        (inFree - mouthShare)/flowed, refill, filledExpect, pEnd, p0, water);
+    EXPECT_NEAR(flowed/expected, 1, 1e-6);
+    EXPECT_GT(inFree - mouthShare, 100*flowed);
+    EXPECT_NEAR(refill/filledExpect, 1, 1e-6);
+    EXPECT_NEAR(pEnd/p0, 1, 1e-6);
+    EXPECT_LT(water, 1e-10);
 }

@@ -397,9 +397,13 @@ void fdem::poreFlow::linkResponse(const double dt)
     const int Dim = dim_;
     std::vector<int> row(nPoints_, -1);
     std::vector<int> point;
+    // (the vapour points of the last solve held at pMin, not rising:
+    // otherwise an emptied crack's deficit, at -1e10 Pa, is an uptake)
+    const bool vapourKnown = vapour_.size() == size_t(nPoints_);
+    auto isVapour = [&](const int i) { return vapourKnown && vapour_[i]; };
     for (int i = 0; i < nPoints_; ++i)
     {
-        if (inSystem_[i] && !imposed_[i])
+        if (inSystem_[i] && !imposed_[i] && !isVapour(i))
         {
             row[i] = int(point.size());
             point.push_back(i);
@@ -455,6 +459,10 @@ void fdem::poreFlow::linkResponse(const double dt)
                 b(r, 0) -= dt*v*p_[jj];
                 b(r, 1) -= dt*v;
             }
+            else if (isVapour(jj))
+            {
+                b(r, 0) -= dt*v*fluid_.pMin;
+            }
         };
         for (int r = 0; r < n; ++r)
         {
@@ -483,7 +491,14 @@ void fdem::poreFlow::linkResponse(const double dt)
         if (!inSystem_[i] || !imposed_[i]) continue;
         linkUptake_[i] = dt*rowKAll
         (
-            i, [&](const int j) { return row[j] >= 0 ? held[row[j]] : p_[j]; }
+            i,
+            [&](const int j)
+            {
+                return
+                    row[j] >= 0 ? held[row[j]]
+                  : isVapour(j) ? fluid_.pMin
+                  : p_[j];
+            }
         );
         linkAdmittance_[i] = S_[i] + dt*rowKAll
         (
@@ -1032,7 +1047,7 @@ void fdem::poreFlow::solveDim
         for (int a = 0; a < Dim; ++a)
         {
             const int i = crackPts[c][a];
-            pe[a] = isD[i] ? pD[i] : p_[i];
+            pe[a] = isD[i] ? pD[i] : std::max(p_[i], fluid_.pMin);
             nMouths += isD[i];
         }
         // |grad p|^2 on the segment: p^T K p/(T A), grad p being uniform
@@ -1057,79 +1072,165 @@ void fdem::poreFlow::solveDim
         }
     }
 
+    // S p + dt K p = W - C on the free points, the wetted ones known; a
+    // free point whose water would go below the cavitation pressure is
+    // vapour instead, held at pMin, its water changed only by what flows
+    // in (an active set, Elrod's cavitation of a lubricating film): water
+    // does not pull the water behind it harder than pMin. (Without it a
+    // crack opened behind a lifting fragment reached -1e10 Pa and drew 360
+    // times its mouth cell's water from the fluid in a step: waterJet2D
+    // coarse at 113 us, the fluid then at -1.8e11 Pa)
+    const double pMin = fluid_.pMin;
+    vapour_.assign(nPoints_, 0);
+    // (K p)_i at the vapour points: what flows out of each
+    auto vapourOutflow = [&](const auto& pressure)
+    {
+        std::vector<double> q(nPoints_, 0.0);
+        for (int i = 0; i < nPoints_; ++i)
+        {
+            if (!vapour_[i]) continue;
+            for (int k = kStart_[i]; k < kStart_[i + 1]; ++k)
+            {
+                q[i] += kVal_[k]*pressure(kCol_[k]);
+            }
+        }
+        for (size_t c = 0; c < crackPts.size(); ++c)
+        {
+            for (int a = 0; a < Dim; ++a)
+            {
+                const int i = crackPts[c][a];
+                if (!vapour_[i]) continue;
+                for (int bb = 0; bb < Dim; ++bb)
+                {
+                    q[i] += crackK[c][a*3 + bb]*pressure(crackPts[c][bb]);
+                }
+            }
+        }
+        return q;
+    };
     linearSolver& ls = *solver_;
     std::vector<int> row(nPoints_, -1);
     std::vector<int> point;
-    for (int i = 0; i < nPoints_; ++i)
+    Eigen::VectorXd sol;
+    int n = 0;
+    for (int pass = 0; ; ++pass)
     {
-        if (!inSystem_[i]) continue;
-        if (isD[i])
+        row.assign(nPoints_, -1);
+        point.clear();
+        nWetted = 0;
+        for (int i = 0; i < nPoints_; ++i)
         {
-            ++nWetted;
-            continue;
-        }
-        row[i] = int(point.size());
-        point.push_back(i);
-    }
-    if (row != ls.row)
-    {
-        patternChanged_ = true;
-        ls.row = row;
-        ls.point = point;
-    }
-    const int n = int(point.size());
-
-    // S p + dt K p = W - C on the free points, the wetted ones known
-    std::vector<Eigen::Triplet<double>> t;
-    t.reserve(size_t(n)*(2*dim_ + 4));
-    Eigen::VectorXd b(n);
-    for (int r = 0; r < n; ++r)
-    {
-        const int i = point[r];
-        t.emplace_back(r, r, S_[i]);
-        b[r] = W_[i] - C_[i];
-        for (int q = kStart_[i]; q < kStart_[i + 1]; ++q)
-        {
-            const int jj = kCol_[q];
-            const double v = dt*kVal_[q];
-            if (row[jj] >= 0) t.emplace_back(r, row[jj], v);
-            else if (isD[jj]) b[r] -= v*pD[jj];
-        }
-    }
-    for (size_t c = 0; c < crackPts.size(); ++c)
-    {
-        for (int a = 0; a < Dim; ++a)
-        {
-            const int i = crackPts[c][a];
-            const int r = row[i];
-            if (r < 0) continue;
-            for (int bb = 0; bb < Dim; ++bb)
+            if (!inSystem_[i]) continue;
+            if (isD[i])
             {
-                const int jj = crackPts[c][bb];
-                const double v = dt*crackK[c][a*3 + bb];
+                ++nWetted;
+                continue;
+            }
+            if (vapour_[i]) continue;
+            row[i] = int(point.size());
+            point.push_back(i);
+        }
+        if (row != ls.row)
+        {
+            patternChanged_ = true;
+            ls.row = row;
+            ls.point = point;
+        }
+        n = int(point.size());
+        auto known = [&](const int jj, double& v)
+        {
+            if (isD[jj]) { v = pD[jj]; return true; }
+            if (vapour_[jj]) { v = pMin; return true; }
+            return false;
+        };
+
+        std::vector<Eigen::Triplet<double>> t;
+        t.reserve(size_t(n)*(2*dim_ + 4));
+        Eigen::VectorXd b(n);
+        for (int r = 0; r < n; ++r)
+        {
+            const int i = point[r];
+            t.emplace_back(r, r, S_[i]);
+            b[r] = W_[i] - C_[i];
+            for (int q = kStart_[i]; q < kStart_[i + 1]; ++q)
+            {
+                const int jj = kCol_[q];
+                const double v = dt*kVal_[q];
+                double pk;
                 if (row[jj] >= 0) t.emplace_back(r, row[jj], v);
-                else if (isD[jj]) b[r] -= v*pD[jj];
+                else if (known(jj, pk)) b[r] -= v*pk;
             }
         }
-    }
-    Eigen::VectorXd sol;
-    if (n > 0)
-    {
-        ls.A.resize(n, n);
-        ls.A.setFromTriplets(t.begin(), t.end());
-        if (patternChanged_ || !ls.analysed)
+        for (size_t c = 0; c < crackPts.size(); ++c)
         {
-            ls.ldlt.analyzePattern(ls.A);
-            ls.analysed = true;
-            patternChanged_ = false;
+            for (int a = 0; a < Dim; ++a)
+            {
+                const int i = crackPts[c][a];
+                const int r = row[i];
+                if (r < 0) continue;
+                for (int bb = 0; bb < Dim; ++bb)
+                {
+                    const int jj = crackPts[c][bb];
+                    const double v = dt*crackK[c][a*3 + bb];
+                    double pk;
+                    if (row[jj] >= 0) t.emplace_back(r, row[jj], v);
+                    else if (known(jj, pk)) b[r] -= v*pk;
+                }
+            }
         }
-        ls.ldlt.factorize(ls.A);
-        if (ls.ldlt.info() != Eigen::Success)
+        sol.resize(0);
+        if (n > 0)
         {
-            throw error(msg("poreFlow: the flow matrix (", n, " points) could"
-                " not be factorised"));
+            ls.A.resize(n, n);
+            ls.A.setFromTriplets(t.begin(), t.end());
+            if (patternChanged_ || !ls.analysed)
+            {
+                ls.ldlt.analyzePattern(ls.A);
+                ls.analysed = true;
+                patternChanged_ = false;
+            }
+            ls.ldlt.factorize(ls.A);
+            if (ls.ldlt.info() != Eigen::Success)
+            {
+                throw error(msg("poreFlow: the flow matrix (", n, " points) could"
+                    " not be factorised"));
+            }
+            sol = ls.ldlt.solve(b);
         }
-        sol = ls.ldlt.solve(b);
+
+        // The set: free points below pMin turn to vapour; vapour points the
+        // water that flows in at pMin would fill go back to the free ones
+        auto pressureAt = [&](const int j)
+        {
+            double pk = 0;
+            return row[j] >= 0 ? sol[row[j]] : (known(j, pk) ? pk : 0.0);
+        };
+        std::vector<char> next(vapour_);
+        bool changed = false;
+        for (int r = 0; r < n; ++r)
+        {
+            if (sol[r] < pMin)
+            {
+                next[point[r]] = 1;
+                changed = true;
+            }
+        }
+        const std::vector<double> out = vapourOutflow(pressureAt);
+        for (int i = 0; i < nPoints_; ++i)
+        {
+            if (vapour_[i] && W_[i] - dt*out[i] > C_[i] + S_[i]*pMin)
+            {
+                next[i] = 0;
+                changed = true;
+            }
+        }
+        // (a set that cycles is left at its last solve: the water is
+        // conserved all the same, a point may end a little below pMin)
+        if (!changed || pass >= 50)
+        {
+            break;
+        }
+        vapour_.swap(next);
     }
 
     // New pressures and water
@@ -1151,6 +1252,20 @@ void fdem::poreFlow::solveDim
         exchanged_[i] += Wnew - W_[i];
         wettedFlux_[i] = (Wnew - W_[i])/dt;
         W_[i] = Wnew;
+    }
+    // Vapour points: at pMin, their water changed by what flowed in; the
+    // rest of their capacity is vapour (p_ below pMin records how much)
+    for (int i = 0; i < nPoints_; ++i)
+    {
+        if (vapour_[i]) p_[i] = pMin;
+    }
+    {
+        const std::vector<double> out =
+            vapourOutflow([&](const int j) { return p_[j]; });
+        for (int i = 0; i < nPoints_; ++i)
+        {
+            if (vapour_[i]) W_[i] -= dt*out[i];
+        }
     }
     const double storedAfter = std::accumulate(W_.begin(), W_.end(), 0.0);
     stats_.inflow += storedAfter - storedMid;
@@ -1185,6 +1300,11 @@ void fdem::poreFlow::solveDim
         }
     }
     for (int i = 0; i < nPoints_; ++i) stats_.inflowRate += wettedFlux_[i];
+
+    for (int i = 0; i < nPoints_; ++i)
+    {
+        if (vapour_[i] && S_[i] > 0) p_[i] = (W_[i] - C_[i])/S_[i];
+    }
 
     // Each point's own conductance (the diagonal of K): its admittance
     for (int i = 0; i < nPoints_; ++i)

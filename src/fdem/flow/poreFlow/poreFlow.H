@@ -72,7 +72,12 @@ Description
     in between on the share the damage has opened. The force is the
     derivative of the water's energy (W - C)^2/(2S) at fixed f_c. p below the water's
     cavitation pressure pMin acts as pMin (vapour): the water does not
-    pull harder.
+    pull harder. In the flow too: a free point whose water would fall
+    below pMin in a solve is vapour, held at pMin, its water changed by
+    what flows in until that fills it (an active set, as Elrod's
+    cavitating film; re-solved until the set stays): an emptied crack
+    draws water at the rate pMin allows, not at the -1e10 Pa its deficit
+    would give.
 
     Wetted points: the fluid coupling reports each wetted face with its
     water pressure (addWetted); a point's value is the mean over its faces.
@@ -266,6 +271,10 @@ class poreFlow
             std::vector<std::array<int, 3>> crackPts_;
             std::vector<std::array<double, 9>> crackK_;
 
+            //- Per point, of the last solve: vapour (held at pMin, its
+            //  water short of its capacity)
+            std::vector<char> vapour_;
+
             //- Per imposed point, from linkResponse(dt): the water it takes
             //  over dt held at its pressure, and what it takes more per Pa
             //  that all imposed points rise together
@@ -438,6 +447,8 @@ public:
             // by name, not misread)
             ar.section("exchangeLinks");
             ar(imposed_);
+            ar.section("vapour");
+            ar(vapour_);
             ar(crackPts_);
             ar(crackK_);
             ar(exchanged_);
