@@ -3,17 +3,30 @@
 
 Description
     The run-time selection shared by the core's model families (joint law,
-    contact, pore pressure): a family keeps a name -> constructor map, and
-    newModel() builds the named model or throws fdem::error listing the
-    names allowed, and refuses a coefficient the model did not ask for
-    (a misspelt optional entry is an error, not its default). The core's counterpart of OpenFOAM's
-    runTimeSelectionTable.
+    contact, pore pressure, crack flow): a family derives from
+    runTimeSelectable<Family>, which keeps its name -> constructor map and
+    the addToRegistry object a model registers with; newModel() builds the
+    named model or throws fdem::error listing the names allowed, and
+    refuses a coefficient the model did not ask for (a misspelt optional
+    entry is an error, not its default). The core's counterpart of
+    OpenFOAM's runTimeSelectionTable.
 
 Usage
     \code
+    class jointLaw : public runTimeSelectable<jointLaw> { ... };
+
+    // a model's .C
+    static const jointLaw::addToRegistry add
+    (
+        "cohesive", [](const modelCoeffs& c) { return ...; }
+    );
+
     std::unique_ptr<jointLaw> jointLaw::New(type, coeffs)
     {
-        return newModel<jointLaw>(registry(), "joint law (entry 'model')", type, coeffs);
+        return newModel<jointLaw>
+        (
+            registry(), "joint law (entry 'model')", type, coeffs
+        );
     }
     \endcode
 
@@ -25,12 +38,47 @@ Usage
 #include "error.H"
 #include "modelCoeffs.H"
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
 
 namespace fdem
 {
+
+//- A model family's registry: its models by name, each registered by one
+//  static addToRegistry object in its own .C
+template<class Model>
+class runTimeSelectable
+{
+public:
+
+    //- Constructor function of a model, by coefficients
+    using constructor =
+        std::function<std::unique_ptr<Model>(const modelCoeffs&)>;
+
+    //- Registered models by name (a function-local static: safe against
+    //  the static-initialisation order of the models' .C files)
+    static std::map<std::string, constructor>& registry()
+    {
+        static std::map<std::string, constructor> r;
+        return r;
+    }
+
+    //- Registers a model on construction (one static object per model)
+    struct addToRegistry
+    {
+        addToRegistry(const std::string& name, constructor c)
+        {
+            registry()[name] = std::move(c);
+        }
+    };
+
+protected:
+
+    ~runTimeSelectable() = default;
+};
+
 
 //- Build model 'type' of a family from its registry; extra names (e.g. a
 //  "none" handled by the caller) are listed among the allowed ones

@@ -6,15 +6,6 @@
 #include "error.H"
 #include "modelRegistry.H"
 
-std::map<std::string, fdem::contactModel::constructor>&
-fdem::contactModel::registry()
-{
-    // Function-local static: safe against static-initialisation order
-    static std::map<std::string, constructor> r;
-    return r;
-}
-
-
 std::unique_ptr<fdem::contactModel> fdem::contactModel::New
 (
     const std::string& type,

@@ -34,6 +34,7 @@ SourceFiles
 #define fdem_contactModel_H
 
 #include "modelCoeffs.H"
+#include "modelRegistry.H"
 
 #include <functional>
 #include <map>
@@ -84,24 +85,10 @@ struct contactPairOutput
 
 
 class contactModel
+:
+    public runTimeSelectable<contactModel>
 {
 public:
-
-    //- Constructor function of a model, by coefficients
-    using constructor =
-        std::function<std::unique_ptr<contactModel>(const modelCoeffs&)>;
-
-    //- Registered models by name
-    static std::map<std::string, constructor>& registry();
-
-    //- Registers a model on construction (one static object per model)
-    struct addToRegistry
-    {
-        addToRegistry(const std::string& name, constructor c)
-        {
-            registry()[name] = std::move(c);
-        }
-    };
 
     //- Select by name; throws fdem::error naming the allowed types
     static std::unique_ptr<contactModel> New

@@ -5,14 +5,6 @@
 #include "crackFlowModel.H"
 #include "modelRegistry.H"
 
-std::map<std::string, fdem::crackFlowModel::constructor>&
-fdem::crackFlowModel::registry()
-{
-    static std::map<std::string, constructor> r;
-    return r;
-}
-
-
 std::unique_ptr<fdem::crackFlowModel> fdem::crackFlowModel::New
 (
     const std::string& type,

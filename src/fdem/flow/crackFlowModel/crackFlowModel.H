@@ -24,6 +24,7 @@ SourceFiles
 #define fdem_crackFlowModel_H
 
 #include "modelCoeffs.H"
+#include "modelRegistry.H"
 
 #include <functional>
 #include <map>
@@ -34,24 +35,10 @@ namespace fdem
 {
 
 class crackFlowModel
+:
+    public runTimeSelectable<crackFlowModel>
 {
 public:
-
-    //- Constructor function of a model, by coefficients
-    using constructor =
-        std::function<std::unique_ptr<crackFlowModel>(const modelCoeffs&)>;
-
-    //- Registered models by name
-    static std::map<std::string, constructor>& registry();
-
-    //- Registers a model on construction (one static object per model)
-    struct addToRegistry
-    {
-        addToRegistry(const std::string& name, constructor c)
-        {
-            registry()[name] = std::move(c);
-        }
-    };
 
     //- Select by name; throws fdem::error naming the allowed types
     static std::unique_ptr<crackFlowModel> New

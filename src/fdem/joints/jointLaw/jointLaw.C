@@ -6,15 +6,6 @@
 #include "error.H"
 #include "modelRegistry.H"
 
-std::map<std::string, fdem::jointLaw::constructor>&
-fdem::jointLaw::registry()
-{
-    // Function-local static: safe against static-initialisation order
-    static std::map<std::string, constructor> r;
-    return r;
-}
-
-
 std::unique_ptr<fdem::jointLaw> fdem::jointLaw::New
 (
     const std::string& type,

@@ -37,6 +37,7 @@ SourceFiles
 #define fdem_jointLaw_H
 
 #include "modelCoeffs.H"
+#include "modelRegistry.H"
 
 #include <functional>
 #include <map>
@@ -81,24 +82,10 @@ enum class failureMode : signed char
 
 
 class jointLaw
+:
+    public runTimeSelectable<jointLaw>
 {
 public:
-
-    //- Constructor function of a model, by coefficients
-    using constructor =
-        std::function<std::unique_ptr<jointLaw>(const modelCoeffs&)>;
-
-    //- Registered models by name
-    static std::map<std::string, constructor>& registry();
-
-    //- Registers a model on construction (one static object per model)
-    struct addToRegistry
-    {
-        addToRegistry(const std::string& name, constructor c)
-        {
-            registry()[name] = std::move(c);
-        }
-    };
 
     //- Select by name; throws fdem::error naming the allowed types
     static std::unique_ptr<jointLaw> New

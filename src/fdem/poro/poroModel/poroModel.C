@@ -21,14 +21,6 @@ fdem::poroModel::addToRegistry addNone
 } // End anonymous namespace
 
 
-std::map<std::string, fdem::poroModel::constructor>&
-fdem::poroModel::registry()
-{
-    static std::map<std::string, constructor> r;
-    return r;
-}
-
-
 std::unique_ptr<fdem::poroModel> fdem::poroModel::New
 (
     const std::string& type,

@@ -32,6 +32,7 @@ SourceFiles
 
 #include <cmath>
 #include "modelCoeffs.H"
+#include "modelRegistry.H"
 #include "solidSettings.H"
 
 #include <functional>
@@ -127,24 +128,10 @@ poroConstants biotFromPorosity
 
 
 class poroModel
+:
+    public runTimeSelectable<poroModel>
 {
 public:
-
-    //- Constructor function of a model, by coefficients
-    using constructor =
-        std::function<std::unique_ptr<poroModel>(const modelCoeffs&)>;
-
-    //- Registered models by name
-    static std::map<std::string, constructor>& registry();
-
-    //- Registers a model on construction (one static object per model)
-    struct addToRegistry
-    {
-        addToRegistry(const std::string& name, constructor c)
-        {
-            registry()[name] = std::move(c);
-        }
-    };
 
     //- Select by name; throws fdem::error naming the allowed types
     static std::unique_ptr<poroModel> New
