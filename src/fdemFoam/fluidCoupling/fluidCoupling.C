@@ -348,8 +348,12 @@ void Foam::fluidCoupling::loadFaces
     // alphaSolid 0.48 under one of 0.79, 0.3 mm deep, waterJet2D coarse
     // at 98 us; the crack flow, its mouth held there, then drove the
     // fragments apart). It loads its faces (a gap's vapour holds a piece
-    // back: tests/cases/cavitation) but is no crack's mouth
-    const boolList open(openWater(alpha));
+    // back: tests/cases/cavitation) but is no crack's mouth. (Only a rock
+    // with water in it has mouths: a scene without pays no regionSplit)
+    const boolList open
+    (
+        solid.flowPtr() ? openWater(alpha) : boolList(alpha.size(), true)
+    );
     std::vector<label> sampleCell(nFaces, -1);
     for (label f = 0; f < nFaces; ++f)
     {

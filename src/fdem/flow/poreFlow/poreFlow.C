@@ -1215,13 +1215,16 @@ void fdem::poreFlow::solveDim
                 changed = true;
             }
         }
-        const std::vector<double> out = vapourOutflow(pressureAt);
-        for (int i = 0; i < nPoints_; ++i)
+        if (pass > 0)
         {
-            if (vapour_[i] && W_[i] - dt*out[i] > C_[i] + S_[i]*pMin)
+            const std::vector<double> out = vapourOutflow(pressureAt);
+            for (int i = 0; i < nPoints_; ++i)
             {
-                next[i] = 0;
-                changed = true;
+                if (vapour_[i] && W_[i] - dt*out[i] > C_[i] + S_[i]*pMin)
+                {
+                    next[i] = 0;
+                    changed = true;
+                }
             }
         }
         // (a set that cycles is left at its last solve: the water is
@@ -1255,11 +1258,14 @@ void fdem::poreFlow::solveDim
     }
     // Vapour points: at pMin, their water changed by what flowed in; the
     // rest of their capacity is vapour (p_ below pMin records how much)
-    for (int i = 0; i < nPoints_; ++i)
+    const bool anyVapour =
+        std::find(vapour_.begin(), vapour_.end(), 1) != vapour_.end();
+    if (anyVapour)
     {
-        if (vapour_[i]) p_[i] = pMin;
-    }
-    {
+        for (int i = 0; i < nPoints_; ++i)
+        {
+            if (vapour_[i]) p_[i] = pMin;
+        }
         const std::vector<double> out =
             vapourOutflow([&](const int j) { return p_[j]; });
         for (int i = 0; i < nPoints_; ++i)
@@ -1301,7 +1307,7 @@ void fdem::poreFlow::solveDim
     }
     for (int i = 0; i < nPoints_; ++i) stats_.inflowRate += wettedFlux_[i];
 
-    for (int i = 0; i < nPoints_; ++i)
+    for (int i = 0; anyVapour && i < nPoints_; ++i)
     {
         if (vapour_[i] && S_[i] > 0) p_[i] = (W_[i] - C_[i])/S_[i];
     }
