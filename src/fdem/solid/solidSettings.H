@@ -204,6 +204,11 @@ struct flowSettings
     //- Solid steps between the implicit flow solves, >= 1 (between
     //  them the pressures follow the volume changes undrained)
     int interval = 10;
+
+    //- The water of the mesh's enclosed pores (holes) as chambers whose
+    //  pressure follows their volume (fdem::poreChambers); off: the holes
+    //  are the fluid's as any surface
+    bool poreChambers = true;
 };
 
 

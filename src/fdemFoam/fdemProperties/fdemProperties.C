@@ -504,12 +504,15 @@ void Foam::fdemProperties::readSettings()
         }
         f.crackFlowModel = w.getOrDefault<word>("crackFlow", "none");
         f.crackFlowCoeffs = readCoeffs(w, f.crackFlowModel);
+        f.poreChambers =
+            w.getOrDefault<Switch>("enclosedPores", f.poreChambers);
         checkEntries
         (
             w,
             {
                 "viscosity", "bulkModulus", "density", "pMin", "interval",
-                "crackFlow", word(f.crackFlowModel + "Coeffs")
+                "crackFlow", word(f.crackFlowModel + "Coeffs"),
+                "enclosedPores"
             }
         );
     }

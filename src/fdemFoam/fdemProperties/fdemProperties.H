@@ -98,6 +98,7 @@ Usage
         density         1000;              // [kg/m^3] (Forchheimer)
         pMin            -1e5;              // cavitation [Pa, gauge]
         interval        10;                // solid steps between flow solves
+        enclosedPores   yes;               // the mesh's holes hold water
         crackFlow       cubicLaw;          // none | cubicLaw
         cubicLawCoeffs
         {
@@ -158,6 +159,7 @@ Usage
         density         | water density [kg/m^3], > 0 (Forchheimer's term) | no | 1000
         pMin            | cavitation of the pore and crack water [Pa] | no | -1e5
         interval        | solid steps between implicit flow solves, >= 1 | no | 10
+        enclosedPores   | switch: the water of the mesh's holes (pores, void grains) is held in them, its pressure following their volume in the solid's sub-steps, given to the cracks at their walls, the fluid's once the fluid's open water reaches it (fdem::poreChambers); no: the holes are surface the fluid loads | no | yes
         crackFlow       | crack flow law: none or cubicLaw     | no       | none
         cubicLawCoeffs  | residualAperture [m] > 0, maxAperture [m] > residualAperture, the water's inertia: friction >= 0 (Darcy-Weisbach, rough turbulent), mouthLoss >= 0 (velocity heads a mouth costs) | with cubicLaw | maxAperture 1e-4, friction 0, mouthLoss 0
         gravity         | gravity vector [m/s^2], or a Function1 of time | no  | (0 0 0)

@@ -113,7 +113,9 @@ void Foam::functionObjects::fdemSolid::writeFileHeaders()
             w,
             "stored = inflow + added: the water in the rock relative to the"
             " start; added: the water of saturated microcracks that became"
-            " cracks (less that of cracks opened into open water)"
+            " cracks (less that of cracks opened into open water);"
+            " closedPoreOutflow: the water the enclosed pores still closed"
+            " gave the cracks (part of inflow; fdem::poreChambers)"
         );
 
         writeCommented(w, "Time");
@@ -123,7 +125,9 @@ void Foam::functionObjects::fdemSolid::writeFileHeaders()
             {
                 "nWetCracks", "nOpenCracks", "nPoints", "nWettedPoints",
                 "inflowRate", "inflow", "added", "stored", "maxCrackPressure",
-                "maxPorePressure", "nSolves"
+                "maxPorePressure", "nSolves", "nClosedPores",
+                "maxClosedPorePressure", "minClosedPorePressure",
+                "closedPoreOutflow"
             }
         )
         {
@@ -225,7 +229,12 @@ void Foam::functionObjects::fdemSolid::writeDatFiles()
             << st.nPoints << tab << st.nWetted << tab << st.inflowRate << tab
             << st.inflow << tab << st.added << tab << st.stored << tab
             << st.maxCrackPressure << tab << st.maxPorePressure << tab
-            << st.nSolves << endl;
+            << st.nSolves;
+        const fdem::poreChambers* pc = solid_->flowPtr()->chambers();
+        const std::array<double, 2> range =
+            pc ? pc->pressureRange() : std::array<double, 2>{{0, 0}};
+        w   << tab << (pc ? pc->nClosed() : 0) << tab << range[0] << tab
+            << range[1] << tab << (pc ? pc->given() : 0.0) << endl;
     }
 
     OFstream& l = loadsFile_();

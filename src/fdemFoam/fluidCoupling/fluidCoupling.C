@@ -389,11 +389,39 @@ void Foam::fluidCoupling::loadFaces
     }
     sumOverProcessors(sample);
 
-    // 3. The loads, the same on every processor
+    // 3. An enclosed pore's walls are its own water's (fdem::poreChambers,
+    //    resolved in the solid's sub-steps), not the fluid's, until its
+    //    wall is broken through into the open water: then the fluid's
+    fdem::poreChambers* chambers =
+        solid.flowPtr() ? solid.flowPtr()->chambers() : nullptr;
+    const label nOuter = label(solid.boundaryFacetNodes().size());
+    auto closedPore = [&](const fluidFace& face)
+    {
+        return chambers && face.index < nOuter
+            ? chambers->closedChamberOfFacet(face.index) : -1;
+    };
+    if (chambers)
+    {
+        std::vector<int> opened;
+        for (label f = 0; f < nFaces; ++f)
+        {
+            const int c = searched[f] ? closedPore(faces[f]) : -1;
+            const scalar* in = &sample[nSampled*f];
+            if (c < 0 || !(size[2*f] > 0) || !(in[0] > 0)) continue;
+            const scalar nS = in[0];
+            const bool resolved =
+                in[1]/nS < 0.5 && !(in[6] > 0 && in[7]/in[6] >= 0.5);
+            if (resolved && in[8]/nS >= 0.5) opened.push_back(c);
+        }
+        for (const int c : opened) chambers->open(c);
+    }
+
+    // 4. The loads, the same on every processor
     for (label f = 0; f < nFaces; ++f)
     {
         if (!searched[f]) continue;
         const fluidFace& face = faces[f];
+        if (closedPore(face) >= 0) continue;
         const scalar* in = &sample[nSampled*f];
         if (!(size[2*f] > 0) || !(in[0] > 0))
         {

@@ -35,7 +35,14 @@ Description
        incompressible water takes whatever pressure its walls' motion
        demands (-16 to +250 MPa in one step in the coarse waterJet2D,
        whose crack water, held at it, drove the fragments apart).
-       Detached fragments are carried the same way.
+       Detached fragments are carried the same way. The walls of an
+       enclosed pore of the solid mesh (a hole, fdem::poreChambers) are
+       not the fluid's while it is closed: its water is the solid's,
+       resolved in its sub-steps (the pore's water, incompressible in
+       the fluid, is a stiff spring its once-a-step load does not
+       follow); when a wall face's sample is open water (alphaSolid <
+       0.5, joined to the open water) the pore is open and the fluid's
+       from then on.
     2. solid -> fluid: alphaSolid and Usolid are mapped onto the fluid mesh
        by a run-time selected solidToFluidMapping (conservative).
 

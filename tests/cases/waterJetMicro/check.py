@@ -17,7 +17,18 @@ pore free. Checked:
   report's count: joints past the failure criterion) than none, by at
   least 1.5 times (measured 2.55 here, 1.76 at the coarse level, 140 us;
   the report: 7.3 times at 30 MPa);
-- tensileReduces: and fewer tensile ones.
+- tensileReduces: and fewer tensile ones;
+- porous (22 % void grains, Case 1, 20 us; the water of the enclosed
+  pores held in them, fdem::poreChambers): porousReachedEnd,
+  porousEnergyBalance (1e-3 of the external work: the pores' push is the
+  gradient of their water's energy, booked as the water's work);
+  poreWaterBooked: the water that entered the grain boundaries (flow.dat
+  inflow) is what the fluid gave (coupling.dat waterToRock) and what the
+  closed pores gave (closedPoreOutflow), 1e-8 of it at every output;
+  poreBreakthrough: the pores gave water to the grain boundaries (> 1 %
+  of the inflow; measured 12 %) and some stay closed, their water
+  squeezed (max pressure > 0.1 MPa; measured 2.27 MPa at 20 us, 15
+  closed).
 """
 import math
 import os
@@ -73,4 +84,30 @@ c.true('confinementReduces', a['started'] >= 1.5*b['started'] and b['started'] >
        f"{a['started']/max(b['started'], 1):.3g} times (>= 1.5, the confined > 0; the report 7.3 at 30 MPa)")
 c.true('tensileReduces', a['tensile'] > b['tensile'],
        f"tensile started {a['tensile']:.0f} vs {b['tensile']:.0f}")
+
+# -- the porous sample
+pd = os.path.join(run, 'porous')
+en = rows(pd, 'energy')[-1]
+c.true('porousReachedEnd', en['Time'] >= 0.995*2e-5,
+       f"solid time {en['Time']*1e6:.2f} us vs 20 us")
+bal = abs(en['balance'])/max(abs(en['external']), 1e-30)
+c.true('porousEnergyBalance', bal <= 1e-3,
+       f"|balance| / external work {bal:.3g} (tol 1e-3)")
+fl = {r['Time']: r for r in rows(pd, 'flow')}
+cp = {r['Time']: r for r in rows(pd, 'coupling')}
+common = sorted(set(fl) & set(cp))
+worst = 0.0
+for t in common:
+    f, g = fl[t], cp[t]
+    worst = max(worst, abs(f['inflow'] - g['waterToRock'] - f['closedPoreOutflow'])
+                / max(abs(f['inflow']), 1e-30))
+c.true('poreWaterBooked', len(common) > 10 and worst <= 1e-8,
+       f"max |inflow - waterToRock - closedPoreOutflow|/inflow = {worst:.3g} over "
+       f"{len(common)} outputs (tol 1e-8)")
+last = rows(pd, 'flow')[-1]
+share = last['closedPoreOutflow']/max(last['inflow'], 1e-30)
+c.true('poreBreakthrough', share > 0.01 and last['nClosedPores'] > 0
+       and last['maxClosedPorePressure'] > 1e5,
+       f"the pores gave {share*100:.3g} % of the water in the grain boundaries (> 1 %), "
+       f"{last['nClosedPores']:.0f} closed, up to {last['maxClosedPorePressure']/1e6:.3g} MPa (> 0.1)")
 c.exit()

@@ -301,6 +301,13 @@ fdem::poreFlow::poreFlow
     fixedValue_ = fixedValues;
 
     stats_.stored = std::accumulate(W_.begin(), W_.end(), 0.0);
+
+    // The water of the enclosed pores: only a mesh with holes pays
+    if (settings.poreChambers)
+    {
+        chambers_.reset(new poreChambers(d, fluid_, pInit_));
+        if (chambers_->nChambers() == 0) chambers_.reset();
+    }
 }
 
 
@@ -533,6 +540,14 @@ void fdem::poreFlow::linkResponse(const double dt)
 
 bool fdem::poreFlow::wettedPressure(const int i, double& p) const
 {
+    // A closed pore's point is held at its water's pressure (the fluid
+    // does not wet its walls)
+    const int c = chambers_ ? chambers_->closedChamberOfPoint(i) : -1;
+    if (c >= 0)
+    {
+        p = chambers_->pressure(c);
+        return true;
+    }
     if (wetCount_[i] > 0)
     {
         p = wetSum_[i]/wetCount_[i];
@@ -675,6 +690,7 @@ void fdem::poreFlow::update(const std::array<std::vector<double>, 3>& x)
     auto t0 = std::chrono::steady_clock::now();
     capacity(x);
     pressures();
+    if (chambers_) chambers_->update(x);
     stats_.stepWall += lap(t0);
 }
 
@@ -741,6 +757,7 @@ void fdem::poreFlow::forces
     }
 
     if (dim_ == 2) crackForces<2>(x, f); else crackForces<3>(x, f);
+    if (chambers_) chambers_->addForces(x, f);
     stats_.stepWall += lap(t0);
 }
 
@@ -808,6 +825,10 @@ bool fdem::poreFlow::wetNewCracks(const std::vector<double>& damage)
     for (int i = 0; i < nPoints_; ++i)
     {
         if (wetCount_[i] > 0 || inSystem_[i]) water[findRoot(parent, i)] = 1;
+        if (chambers_ && chambers_->closedChamberOfPoint(i) >= 0)
+        {
+            water[findRoot(parent, i)] = 1;
+        }
     }
     for (const int i : fixedPoint_) water[findRoot(parent, i)] = 1;
 
@@ -844,7 +865,23 @@ void fdem::poreFlow::solve
 {
     auto t0 = std::chrono::steady_clock::now();
     const double stepWall = stats_.stepWall;
+    // The water the closed pores' points give the cracks leaves the pores
+    std::vector<double> before;
+    if (chambers_)
+    {
+        for (const int i : chambers_->points()) before.push_back(exchanged_[i]);
+    }
     if (dim_ == 2) solveDim<2>(x, dt, damage); else solveDim<3>(x, dt, damage);
+    if (chambers_)
+    {
+        size_t q = 0;
+        for (const int i : chambers_->points())
+        {
+            const int c = chambers_->closedChamberOfPoint(i);
+            const double taken = exchanged_[i] - before[q++];
+            if (c >= 0 && taken != 0) chambers_->give(c, taken);
+        }
+    }
     // The solve's own updates are the solve's
     stats_.solveWall += lap(t0) - (stats_.stepWall - stepWall);
     stats_.stepWall = stepWall;

@@ -79,6 +79,13 @@ Description
     draws water at the rate pMin allows, not at the -1e10 Pa its deficit
     would give.
 
+    The water of the mesh's enclosed pores (holes: void grains, pores) is
+    a third body, fdem::poreChambers (enclosedPores, default on; only a
+    mesh with holes has any): each hole's pressure follows its volume in
+    the solid's sub-steps and pushes its walls; its wall points are
+    points of imposed pressure, the hole's, for the cracks, and the water
+    they take leaves the hole (pore breakthrough).
+
     Wetted points: the fluid coupling reports each wetted face with its
     water pressure (addWetted); a point's value is the mean over its faces.
     Boundary groups with a porePressure are wetted points always. The
@@ -101,6 +108,7 @@ SourceFiles
 #include "solidSettings.H"
 #include "stVenantKirchhoff.H"
 #include "crackFlowModel.H"
+#include "poreChambers.H"
 
 #include <array>
 #include <memory>
@@ -168,6 +176,9 @@ class poreFlow
 
         //- Crack flow law (nullptr: no crack flow)
         std::unique_ptr<crackFlowModel> crackModel_;
+
+        //- The water of the enclosed pores (nullptr: none, or off)
+        std::unique_ptr<poreChambers> chambers_;
 
 
         // Matrix (drained elements)
@@ -455,6 +466,11 @@ public:
             ar(dtSinceSolve_);
             ar(stepsSinceSolve_);
             ar(stats_);
+            if (chambers_)
+            {
+                ar.section("poreChambers");
+                chambers_->transferState(ar);
+            }
             // The network may differ from the factorised one
             patternChanged_ = true;
         }
@@ -464,6 +480,10 @@ public:
 
         //- Whether crack flow is on, and any element drained
         bool crackFlow() const { return bool(crackModel_); }
+
+        //- The enclosed pores' water (nullptr: none, or off)
+        poreChambers* chambers() { return chambers_.get(); }
+        const poreChambers* chambers() const { return chambers_.get(); }
 
         //- The crack model's largest aperture [m]: wider cracks are open
         //  water, the fluid's (0 without crack flow)
