@@ -115,7 +115,11 @@ void Foam::functionObjects::fdemSolid::writeFileHeaders()
             " start; added: the water of saturated microcracks that became"
             " cracks (less that of cracks opened into open water);"
             " closedPoreOutflow: the water the enclosed pores still closed"
-            " gave the cracks (part of inflow; fdem::poreChambers)"
+            " gave the cracks (part of inflow; fdem::poreChambers);"
+            " energies [J; J/m in 2D]: the water's in the rock, the work"
+            " that came in with it, the flow's dissipation (waterEnergy -"
+            " waterEnergyIn + flowDissipation + energy.dat's water: the"
+            " water's books, constant where the model keeps energy)"
         );
 
         writeCommented(w, "Time");
@@ -127,7 +131,8 @@ void Foam::functionObjects::fdemSolid::writeFileHeaders()
                 "inflowRate", "inflow", "added", "stored", "maxCrackPressure",
                 "maxPorePressure", "nSolves", "nClosedPores",
                 "maxClosedPorePressure", "minClosedPorePressure",
-                "closedPoreOutflow"
+                "closedPoreOutflow", "waterEnergy", "waterEnergyIn",
+                "flowDissipation"
             }
         )
         {
@@ -233,8 +238,11 @@ void Foam::functionObjects::fdemSolid::writeDatFiles()
         const fdem::poreChambers* pc = solid_->flowPtr()->chambers();
         const std::array<double, 2> range =
             pc ? pc->pressureRange() : std::array<double, 2>{{0, 0}};
+        const fdem::poreFlow& fl = *solid_->flowPtr();
         w   << tab << (pc ? pc->nClosed() : 0) << tab << range[0] << tab
-            << range[1] << tab << (pc ? pc->given() : 0.0) << endl;
+            << range[1] << tab << (pc ? pc->given() : 0.0) << tab
+            << fl.waterEnergy() << tab << fl.waterEnergyIn() << tab
+            << fl.flowDissipation() << endl;
     }
 
     OFstream& l = loadsFile_();

@@ -1015,9 +1015,12 @@ void Foam::fluidCoupling::checkGeometry(const fileName& meshName) const
     forAll(mesh_.boundary(), patchi)
     {
         // Inlets: a fixed velocity that brings fluid in (an open boundary
-        // the water may enter by, inletOutlet and the like, is not one)
+        // the water may enter by, inletOutlet and the like, is not one:
+        // it fixes a value but is assignable, and a restart's water may
+        // flow in there beside the rock: waterJetMicro's sides at 22.5 us)
         const fvPatch& pp = mesh_.boundary()[patchi];
-        if (pp.coupled() || !U.boundaryField()[patchi].fixesValue())
+        const fvPatchVectorField& Up = U.boundaryField()[patchi];
+        if (pp.coupled() || !Up.fixesValue() || Up.assignable())
         {
             continue;
         }

@@ -283,6 +283,6 @@ TEST(poreChambers, waterGivenToTheCracksLeavesThePore)
     fdem::stateReader in(state, "poreChambersTest");
     g.transferState(in);
     EXPECT_EQ(g.chambers()->nClosed(), 1);
-    EXPECT_EQ(g.chambers()->water(0), W0 - ch->given());
+    EXPECT_EQ(g.chambers()->water(0), ch->water(0));
     EXPECT_EQ(g.chambers()->given(), ch->given());
 }

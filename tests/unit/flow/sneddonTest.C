@@ -20,7 +20,10 @@ Description
     is p V/2 (Clapeyron: the crack water's push is the load) within 1 %,
     and the energy balance, the water's work booked, closes within 1 % of
     that work (which is below p V: the pressure lags the opening while
-    the crack fills).
+    the crack fills). The water's own books (fdem::poreFlow waterEnergy:
+    stored - the work that came in + the flow's dissipation + its work
+    on the solid) fall, no energy made (measured -17 % of what came in:
+    the implicit flow's and the mouth's damping).
 
 \*---------------------------------------------------------------------------*/
 
@@ -36,6 +39,7 @@ namespace
 struct sneddonResult
 {
     double V, Vs, waterWork, pV, balance, elastic, dissipated;
+    double waterEnergy, waterIn, flowDissipation;
     int nWet, nCrack;
 };
 
@@ -95,6 +99,9 @@ sneddonResult pressurisedCrack(const int nPerA)
     r.elastic = e.elastic();
     r.dissipated = e.dissipated;
     r.nWet = s.flowPtr()->statistics().nWetCracks;
+    r.waterEnergy = s.flowPtr()->waterEnergy();
+    r.waterIn = s.flowPtr()->waterEnergyIn();
+    r.flowDissipation = s.flowPtr()->flowDissipation();
     r.nCrack = int(crack.size());
     return r;
 }
@@ -111,8 +118,16 @@ TEST(sneddon, pressurisedCrack2D)
         "water's work, tol 1 %%); %d of %d cracks wet\n",
         r.V, r.Vs, r.V/r.Vs - 1, r.elastic, 0.5*r.pV, r.elastic/(0.5*r.pV) - 1,
         r.waterWork, r.dissipated, r.balance, r.balance/r.waterWork, r.nWet, r.nCrack);
+    const double books = r.waterEnergy - r.waterIn + r.flowDissipation + r.waterWork;
+    std::printf("  the water's books: stored %.5e, in %.5e, dissipated %.5e, work %.5e: "
+        "%.3e (%.2e of what came in)\n", r.waterEnergy, r.waterIn, r.flowDissipation,
+        r.waterWork, books, books/r.waterIn);
+    // The water's books fall (the implicit flow and the mouth's reset
+    // damp): no energy is made
+    EXPECT_LT(books, 1e-6*r.waterIn);
     EXPECT_EQ(r.nWet, r.nCrack);
     EXPECT_NEAR(r.V/r.Vs, 1, 0.1);
     EXPECT_NEAR(r.elastic/(0.5*r.pV), 1, 0.01);
     EXPECT_LT(std::abs(r.balance), 0.01*r.waterWork);
 }
+

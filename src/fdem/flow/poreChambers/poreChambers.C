@@ -297,6 +297,22 @@ void fdem::poreChambers::give(const int c, const double dW)
 }
 
 
+double fdem::poreChambers::waterEnergy() const
+{
+    double E = 0;
+    for (int c = 0; c < nChambers(); ++c)
+    {
+        if (open_[c]) continue;
+        const double K = bulkModulus_, W = W_[c];
+        auto e = [&](const double x) { return p0_[c]*x + K*x*x/(2*W); };
+        const double x = W - V_[c];
+        const double xMin = (pMin_ - p0_[c])*W/K;
+        E += x >= xMin ? e(x) : e(xMin) + pMin_*(x - xMin);
+    }
+    return E;
+}
+
+
 int fdem::poreChambers::nClosed() const
 {
     return int(std::count(open_.begin(), open_.end(), 0));

@@ -178,6 +178,11 @@ public:
         //- Water that left the chambers through the cracks since the start
         double given() const { return given_; }
 
+        //- The closed chambers' water energy [J; J/m in 2D]: p0 (W - V) +
+        //  K_f (W - V)^2/(2W), linear below pMin (its derivative by V is
+        //  -max(p, pMin))
+        double waterEnergy() const;
+
         //- The mesh points of the chambers' walls
         const std::vector<int>& points() const { return point_; }
 

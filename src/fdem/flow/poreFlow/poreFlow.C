@@ -900,6 +900,12 @@ void fdem::poreFlow::solveDim
     stepsSinceSolve_ = 0;
     if (!(dt > 0)) return;
     const int* jn = d_.jointNodes_.data();
+    // A closed pore's water given to the cracks stays in the rock's water:
+    // no energy in from outside
+    auto fromChamber = [&](const int i)
+    {
+        return chambers_ && chambers_->closedChamberOfPoint(i) >= 0;
+    };
 
     // The network: cracks that joined, or left as open water (opened past
     // the largest aperture: the fluid's), change the water of their
@@ -970,6 +976,8 @@ void fdem::poreFlow::solveDim
         if (!touched[i] || !inSystem_[i]) continue;
         const double Wnew = C_[i] + S_[i]*pKeep[i];
         addedNow += Wnew - W_[i];
+        // (the saturated microcracks' water comes at the point's pressure)
+        energyIn_ += std::max(pKeep[i], fluid_.pMin)*(Wnew - W_[i]);
         W_[i] = Wnew;
     }
     stats_.added += addedNow;
@@ -1290,6 +1298,7 @@ void fdem::poreFlow::solveDim
         p_[i] = pD[i];
         const double Wnew = C_[i] + S_[i]*p_[i];
         exchanged_[i] += Wnew - W_[i];
+        if (!fromChamber(i)) energyIn_ += pD[i]*(Wnew - W_[i]);
         wettedFlux_[i] = (Wnew - W_[i])/dt;
         W_[i] = Wnew;
     }
@@ -1326,6 +1335,7 @@ void fdem::poreFlow::solveDim
         wettedFlux_[i] += q;
         conductionFlux_[i] += q;
         exchanged_[i] += q*dt;
+        if (!fromChamber(i)) energyIn_ += pD[i]*q*dt;
     }
     for (size_t c = 0; c < crackPts.size(); ++c)
     {
@@ -1339,6 +1349,7 @@ void fdem::poreFlow::solveDim
                 wettedFlux_[i] += q;
                 conductionFlux_[i] += q;
                 exchanged_[i] += q*dt;
+                if (!fromChamber(i)) energyIn_ += pD[i]*q*dt;
             }
         }
     }
@@ -1347,6 +1358,33 @@ void fdem::poreFlow::solveDim
     for (int i = 0; anyVapour && i < nPoints_; ++i)
     {
         if (vapour_[i] && S_[i] > 0) p_[i] = (W_[i] - C_[i])/S_[i];
+    }
+
+    // The flow's dissipation over the step, dt p^T K p at the pressures
+    // it ran at (vapour at pMin)
+    {
+        auto pe = [&](const int j) { return vapour_[j] ? pMin : p_[j]; };
+        double D = 0;
+        for (int i = 0; i < nPoints_; ++i)
+        {
+            if (!inSystem_[i]) continue;
+            for (int q = kStart_[i]; q < kStart_[i + 1]; ++q)
+            {
+                D += pe(i)*kVal_[q]*pe(kCol_[q]);
+            }
+        }
+        for (size_t c = 0; c < crackPts.size(); ++c)
+        {
+            for (int a = 0; a < Dim; ++a)
+            {
+                for (int bb = 0; bb < Dim; ++bb)
+                {
+                    D += pe(crackPts[c][a])*crackK[c][a*3 + bb]
+                        *pe(crackPts[c][bb]);
+                }
+            }
+        }
+        flowDissipation_ += dt*D;
     }
 
     // Each point's own conductance (the diagonal of K): its admittance
@@ -1407,6 +1445,23 @@ void fdem::poreFlow::solveDim
 
 
 // * * * * * * * * * * * * * * * * * Access  * * * * * * * * * * * * * * * //
+
+double fdem::poreFlow::waterEnergy() const
+{
+    // (W - C)^2/(2S) at each point, continued linearly below pMin, where
+    // the water pushes with pMin (vapour)
+    const double pMin = fluid_.pMin;
+    double E = 0;
+    for (int i = 0; i < nPoints_; ++i)
+    {
+        if (!inSystem_[i] || !(S_[i] > 0)) continue;
+        const double x = W_[i] - C_[i];
+        const double xMin = S_[i]*pMin;
+        E += x >= xMin ? x*x/(2*S_[i]) : xMin*xMin/(2*S_[i]) + pMin*(x - xMin);
+    }
+    return E + (chambers_ ? chambers_->waterEnergy() : 0.0);
+}
+
 
 double fdem::poreFlow::crackPressure(const int j) const
 {

@@ -307,6 +307,13 @@ class poreFlow
 
             flowStatistics stats_;
 
+            //- The water's energy books [J; J/m in 2D] since the start:
+            //  the work of the imposed pressures (the fluid's, fixed
+            //  boundaries', the saturated microcracks' water) on the water
+            //  that entered, and the flow's dissipation, dt p^T K p
+            double energyIn_ = 0;
+            double flowDissipation_ = 0;
+
 
     // Private member functions
 
@@ -466,6 +473,9 @@ public:
             ar(dtSinceSolve_);
             ar(stepsSinceSolve_);
             ar(stats_);
+            ar.section("waterEnergy");
+            ar(energyIn_);
+            ar(flowDissipation_);
             if (chambers_)
             {
                 ar.section("poreChambers");
@@ -526,6 +536,21 @@ public:
         double crackWaterPenalty(double h) const;
 
         const flowStatistics& statistics() const { return stats_; }
+
+        //- The water's energy in the rock [J; J/m in 2D]: (W - C)^2/(2S)
+        //  at each point (linear below pMin) and the closed pores'; with
+        //  the work that came in with the water, the flow's dissipation
+        //  and the water's work on the solid (fdem::energies::waterWork)
+        //  its books: waterEnergy - waterEnergyIn + flowDissipation +
+        //  waterWork stays its initial value where the model keeps
+        //  energy, falls where its numerics damp (the implicit flow, a
+        //  mouth's reset at a solve, a pore opened to the fluid taking
+        //  its energy along) and rises where it makes energy (a crack's
+        //  storage and pushed share taken anew at a solve at fixed water;
+        //  a mouth undrained between solves: waterJet2D/README.md)
+        double waterEnergy() const;
+        double waterEnergyIn() const { return energyIn_; }
+        double flowDissipation() const { return flowDissipation_; }
 
         //- Flow rate from wetted point i into the rock at the last solve
         //  [m^3/s; m^2/s in 2D] (0 where not wetted)
