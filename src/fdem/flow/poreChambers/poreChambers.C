@@ -4,6 +4,7 @@
 
 #include "poreChambers.H"
 #include "error.H"
+#include "unionFind.H"
 
 #include <algorithm>
 #include <cmath>
@@ -30,15 +31,7 @@ fdem::poreChambers::poreChambers
     // Components of the boundary facets through their mesh points
     std::vector<int> parent(nPoints);
     std::iota(parent.begin(), parent.end(), 0);
-    auto root = [&](int i)
-    {
-        while (parent[i] != i)
-        {
-            parent[i] = parent[parent[i]];
-            i = parent[i];
-        }
-        return i;
-    };
+    auto root = [&](const int i) { return findRoot(parent, i); };
     for (int f = 0; f < nFacets; ++f)
     {
         const int r0 = root(d.nodePoint_[d.facetNodes_[f][0]]);
@@ -303,11 +296,7 @@ double fdem::poreChambers::waterEnergy() const
     for (int c = 0; c < nChambers(); ++c)
     {
         if (open_[c]) continue;
-        const double K = bulkModulus_, W = W_[c];
-        auto e = [&](const double x) { return p0_[c]*x + K*x*x/(2*W); };
-        const double x = W - V_[c];
-        const double xMin = (pMin_ - p0_[c])*W/K;
-        E += x >= xMin ? e(x) : e(xMin) + pMin_*(x - xMin);
+        E += storedWaterEnergy(W_[c] - V_[c], W_[c]/bulkModulus_, p0_[c], pMin_);
     }
     return E;
 }

@@ -61,6 +61,24 @@ SourceFiles
 namespace fdem
 {
 
+//- The energy of water x [m^3; m^2 in 2D] beyond its room in a storage S
+//  [m^3/Pa] at a reference pressure p0: p0 x + x^2/(2S), whose derivative
+//  is its pressure p0 + x/S; continued linearly below pMin, where it is
+//  vapour and pushes with pMin (the pore and crack water's, one formula)
+inline double storedWaterEnergy
+(
+    const double x,
+    const double S,
+    const double p0,
+    const double pMin
+)
+{
+    const double xMin = (pMin - p0)*S;
+    auto e = [&](const double y) { return p0*y + y*y/(2*S); };
+    return x >= xMin ? e(x) : e(xMin) + pMin*(x - xMin);
+}
+
+
 class poreChambers
 {
     // Private data

@@ -6,6 +6,7 @@
 #include "simplexElement.H"
 #include "jointFrame.H"
 #include "error.H"
+#include "unionFind.H"
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -40,17 +41,6 @@ double lap(std::chrono::steady_clock::time_point& t0)
     const double s = std::chrono::duration<double>(t - t0).count();
     t0 = t;
     return s;
-}
-
-//- Union-find root with path halving
-int findRoot(std::vector<int>& parent, int i)
-{
-    while (parent[i] != i)
-    {
-        parent[i] = parent[parent[i]];
-        i = parent[i];
-    }
-    return i;
 }
 
 } // End anonymous namespace
@@ -824,11 +814,9 @@ bool fdem::poreFlow::wetNewCracks(const std::vector<double>& damage)
     std::vector<char> water(nPoints_, 0);
     for (int i = 0; i < nPoints_; ++i)
     {
-        if (wetCount_[i] > 0 || inSystem_[i]) water[findRoot(parent, i)] = 1;
-        if (chambers_ && chambers_->closedChamberOfPoint(i) >= 0)
-        {
-            water[findRoot(parent, i)] = 1;
-        }
+        // (a wetted point: the fluid's or a closed pore's)
+        double pw;
+        if (inSystem_[i] || wettedPressure(i, pw)) water[findRoot(parent, i)] = 1;
     }
     for (const int i : fixedPoint_) water[findRoot(parent, i)] = 1;
 
@@ -1127,13 +1115,14 @@ void fdem::poreFlow::solveDim
     // coarse at 113 us, the fluid then at -1.8e11 Pa)
     const double pMin = fluid_.pMin;
     vapour_.assign(nPoints_, 0);
-    // (K p)_i at the vapour points: what flows out of each
-    auto vapourOutflow = [&](const auto& pressure)
+    // (K p)_i, matrix and cracks, at the points a filter takes: what
+    // flows out of each
+    auto applyK = [&](const auto& pressure, const auto& take)
     {
         std::vector<double> q(nPoints_, 0.0);
         for (int i = 0; i < nPoints_; ++i)
         {
-            if (!vapour_[i]) continue;
+            if (!take(i)) continue;
             for (int k = kStart_[i]; k < kStart_[i + 1]; ++k)
             {
                 q[i] += kVal_[k]*pressure(kCol_[k]);
@@ -1144,7 +1133,7 @@ void fdem::poreFlow::solveDim
             for (int a = 0; a < Dim; ++a)
             {
                 const int i = crackPts[c][a];
-                if (!vapour_[i]) continue;
+                if (!take(i)) continue;
                 for (int bb = 0; bb < Dim; ++bb)
                 {
                     q[i] += crackK[c][a*3 + bb]*pressure(crackPts[c][bb]);
@@ -1152,6 +1141,10 @@ void fdem::poreFlow::solveDim
             }
         }
         return q;
+    };
+    auto vapourOutflow = [&](const auto& pressure)
+    {
+        return applyK(pressure, [&](const int i) { return vapour_[i] == 1; });
     };
     linearSolver& ls = *solver_;
     std::vector<int> row(nPoints_, -1);
@@ -1364,26 +1357,10 @@ void fdem::poreFlow::solveDim
     // it ran at (vapour at pMin)
     {
         auto pe = [&](const int j) { return vapour_[j] ? pMin : p_[j]; };
+        const std::vector<double> Kp =
+            applyK(pe, [&](const int i) { return inSystem_[i] == 1; });
         double D = 0;
-        for (int i = 0; i < nPoints_; ++i)
-        {
-            if (!inSystem_[i]) continue;
-            for (int q = kStart_[i]; q < kStart_[i + 1]; ++q)
-            {
-                D += pe(i)*kVal_[q]*pe(kCol_[q]);
-            }
-        }
-        for (size_t c = 0; c < crackPts.size(); ++c)
-        {
-            for (int a = 0; a < Dim; ++a)
-            {
-                for (int bb = 0; bb < Dim; ++bb)
-                {
-                    D += pe(crackPts[c][a])*crackK[c][a*3 + bb]
-                        *pe(crackPts[c][bb]);
-                }
-            }
-        }
+        for (int i = 0; i < nPoints_; ++i) D += pe(i)*Kp[i];
         flowDissipation_ += dt*D;
     }
 
@@ -1450,14 +1427,11 @@ double fdem::poreFlow::waterEnergy() const
 {
     // (W - C)^2/(2S) at each point, continued linearly below pMin, where
     // the water pushes with pMin (vapour)
-    const double pMin = fluid_.pMin;
     double E = 0;
     for (int i = 0; i < nPoints_; ++i)
     {
         if (!inSystem_[i] || !(S_[i] > 0)) continue;
-        const double x = W_[i] - C_[i];
-        const double xMin = S_[i]*pMin;
-        E += x >= xMin ? x*x/(2*S_[i]) : xMin*xMin/(2*S_[i]) + pMin*(x - xMin);
+        E += storedWaterEnergy(W_[i] - C_[i], S_[i], 0, fluid_.pMin);
     }
     return E + (chambers_ ? chambers_->waterEnergy() : 0.0);
 }

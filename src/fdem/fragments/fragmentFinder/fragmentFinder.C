@@ -5,6 +5,7 @@
 #include "fragmentFinder.H"
 #include "discretisation.H"
 #include "error.H"
+#include "unionFind.H"
 
 #include <numeric>
 
@@ -73,16 +74,11 @@ fdem::fragmentInfo fdem::fragmentFinder::find
     // Union-find, the smaller index as root: deterministic
     std::vector<int> root(nElements_);
     std::iota(root.begin(), root.end(), 0);
-    auto findRoot = [&](int i)
-    {
-        while (root[i] != i) i = root[i] = root[root[i]];
-        return i;
-    };
     for (int j = 0; j < nJ; ++j)
     {
         if (!jointBroken.empty() && jointBroken[j]) continue;
-        const int a = findRoot(jointElements_[j][0]);
-        const int b = findRoot(jointElements_[j][1]);
+        const int a = findRoot(root, jointElements_[j][0]);
+        const int b = findRoot(root, jointElements_[j][1]);
         if (a != b) root[std::max(a, b)] = std::min(a, b);
     }
 
@@ -91,7 +87,7 @@ fdem::fragmentInfo fdem::fragmentFinder::find
     std::vector<int> label(nElements_, -1);
     for (int e = 0; e < nElements_; ++e)
     {
-        const int r = findRoot(e);
+        const int r = findRoot(root, e);
         if (label[r] < 0)
         {
             label[r] = fi.nFragments++;
