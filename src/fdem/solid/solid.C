@@ -6,10 +6,9 @@
 
 #include "discretisation.H"
 #include "boundaryConditions.H"
-#include "elasticJoint.H"
-#include "cohesiveJoint.H"
 #include "jointKernel.H"
 #include "simplexElement.H"
+#include "elementKernel.H"
 #include "centralDifference.H"
 #include "deterministicSum.H"
 #include "error.H"
@@ -25,6 +24,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <set>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
 
@@ -66,6 +66,7 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
     // Materials per cell group, found by name or tag string
     std::map<int, int> tagMaterial;
     std::vector<std::array<double, 3>> initialVelocity;
+    std::vector<std::string> materialPhase;
     elementMaterial_.resize(d.nElements_);
     for (int e = 0; e < d.nElements_; ++e)
     {
@@ -92,9 +93,40 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
             }
             materials_.push_back
             (
-                stVenantKirchhoff::from(m->second, settings.flow.fluid, name)
+                materialConstants::from(m->second, settings.flow.fluid, name)
             );
+            // One law object per model (the laws' constants are the
+            // materials')
+            int law = 0;
+            while
+            (
+                law < int(stressLaws_.size())
+             && stressLaws_[law]->type() != m->second.model
+            )
+            {
+                ++law;
+            }
+            if (law == int(stressLaws_.size()))
+            {
+                try
+                {
+                    stressLaws_.push_back
+                    (
+                        elementMaterial::New(m->second.model, m->second.coeffs)
+                    );
+                }
+                catch (const error& err)
+                {
+                    throw error(msg("material '", name, "': ",
+                        std::string(err.what()).substr(6)));
+                }
+            }
+            materials_.back().law = law;
             materialNames_.push_back(name);
+            materialPhase.push_back
+            (
+                m->second.phase.empty() ? name : m->second.phase
+            );
             for (const double v : m->second.initialVelocity)
             {
                 if (!std::isfinite(v))
@@ -109,16 +141,116 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
         elementMaterial_[e] = it->second;
     }
 
-    // Joint laws per class (grain-based model): 0 intra-grain, 1 inter-grain
+    // The elements of each stress law
+    lawElements_.assign(stressLaws_.size(), {});
+    if (stressLaws_.size() > 1)
     {
-        const char* names[2] = {"intraGrain", "interGrain"};
-        for (const auto& c : settings.jointClasses)
+        for (int e = 0; e < d.nElements_; ++e)
         {
-            if (c.first != names[0] && c.first != names[1])
+            lawElements_[materials_[elementMaterial_[e]].law].push_back(e);
+        }
+    }
+
+    // Joint laws per class: 0 the default 'joints', then the classes
+    // (grain-based model), each joint the first class that selects it
+    {
+        using sel = jointClassSettings::selection;
+        const int nClasses = 1 + int(settings.jointClasses.size());
+        if (nClasses > 255)
+        {
+            throw error(msg("jointClasses: ", nClasses - 1, " classes: "
+                "allowed at most 254"));
+        }
+        for (const jointClassSettings& c : settings.jointClasses)
+        {
+            const size_t nPhases =
+                c.select == sel::between ? 2 : c.select == sel::within;
+            if (c.phases.size() != nPhases)
             {
-                throw error(msg("jointClasses entry '", c.first,
-                    "': allowed (intraGrain interGrain)"));
+                throw error(msg("joint class '", c.name, "': ",
+                    c.phases.size(), " phases given: allowed ", nPhases));
             }
+            for (const std::string& ph : c.phases)
+            {
+                if
+                (
+                    std::find(materialPhase.begin(), materialPhase.end(), ph)
+                 == materialPhase.end()
+                )
+                {
+                    // The phases there (the first ten: without 'phase'
+                    // entries every grain is one)
+                    const std::set<std::string> phases
+                    (
+                        materialPhase.begin(), materialPhase.end()
+                    );
+                    std::string have;
+                    int listed = 0;
+                    for (const std::string& q : phases)
+                    {
+                        if (listed++ == 10)
+                        {
+                            have += " ...";
+                            break;
+                        }
+                        have += (have.empty() ? "" : " ") + q;
+                    }
+                    throw error(msg("joint class '", c.name, "': phase '",
+                        ph, "' is no material's: the materials' phases are (",
+                        have, ") (entry 'phase', default the cell group's "
+                        "name)"));
+                }
+            }
+        }
+        // Class of each joint, the joints of each class and the largest
+        // joint size per class
+        const int nv = dim_ + 1;
+        const auto selects = [&]
+        (
+            const jointClassSettings& c,
+            const bool inter,
+            const std::string& pA,
+            const std::string& pB
+        )
+        {
+            switch (c.select)
+            {
+                case sel::intraGrain: return !inter;
+                case sel::interGrain: return inter;
+                case sel::within: return !inter && pA == c.phases[0];
+                case sel::between:
+                    return inter
+                     && (
+                            (pA == c.phases[0] && pB == c.phases[1])
+                         || (pA == c.phases[1] && pB == c.phases[0])
+                        );
+            }
+            return false;
+        };
+        jointClass_.assign(d.nJoints_, 0);
+        jointInterGrain_.assign(d.nJoints_, 0);
+        std::vector<double> hMax(nClasses, 0.0);
+        std::vector<int> nOfClass(nClasses, 0);
+        for (int j = 0; j < d.nJoints_; ++j)
+        {
+            const int eA = d.jointNodes_[size_t(j)*2*dim_]/nv;
+            const int eB = d.jointNodes_[size_t(j)*2*dim_ + 1]/nv;
+            const bool inter = d.elementGroup_[eA] != d.elementGroup_[eB];
+            const std::string& pA = materialPhase[elementMaterial_[eA]];
+            const std::string& pB = materialPhase[elementMaterial_[eB]];
+            int k = 0;
+            for (size_t c = 0; c < settings.jointClasses.size(); ++c)
+            {
+                if (selects(settings.jointClasses[c], inter, pA, pB))
+                {
+                    k = int(c) + 1;
+                    break;
+                }
+            }
+            jointClass_[j] = static_cast<unsigned char>(k);
+            jointInterGrain_[j] = inter;
+            hMax[k] = std::max(hMax[k], d.jointSize_[j]);
+            ++nOfClass[k];
         }
         if
         (
@@ -126,11 +258,26 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
          || !settings.jointClasses.empty()
         )
         {
-            for (int k = 0; k < 2; ++k)
+            for (int k = 0; k < nClasses; ++k)
             {
-                const auto it = settings.jointClasses.find(names[k]);
-                const bool own = it != settings.jointClasses.end();
-                const jointSettings& js = own ? it->second : settings.joints;
+                const bool own = k > 0;
+                jointClassNames_.push_back
+                (
+                    own ? settings.jointClasses[k - 1].name : "joints"
+                );
+                classKc_.push_back
+                (
+                    own ? settings.jointClasses[k - 1].joints.kc
+                        : settings.joints.kc
+                );
+                if (!own && nOfClass[0] == 0 && settings.joints.kn == 0)
+                {
+                    // Not given, and the classes take every joint
+                    jointLaws_.push_back(nullptr);
+                    continue;
+                }
+                const jointSettings& js =
+                    own ? settings.jointClasses[k - 1].joints : settings.joints;
                 modelCoeffs c = js.coeffs;
                 if (!c.found("kn")) c.set("kn", js.kn);
                 if (!c.found("kt")) c.set("kt", js.kt);
@@ -141,37 +288,44 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
                 catch (const error& err)
                 {
                     if (!own) throw;
-                    throw error(msg("jointClasses '", names[k], "': ",
+                    throw error(msg("joint class '", jointClassNames_[k], "': ",
                         std::string(err.what()).substr(6)));
                 }
-                classKc_[k] = js.kc;
-                const double kn = c.get("kn"), kt = c.get("kt");
-                classInvKn_[k] = kn > 0 ? 1/kn : 0;
-                classInvKt_[k] = kt > 0 ? 1/kt : classInvKn_[k];
             }
         }
 
-        // Class of each joint, and the largest joint size per class
-        const int nv = dim_ + 1;
-        jointClass_.assign(d.nJoints_, 0);
-        double hMax[2] = {0, 0};
-        for (int j = 0; j < d.nJoints_; ++j)
+        classJoints_.assign(nClasses, {});
+        if
+        (
+            std::count(nOfClass.begin(), nOfClass.end(), 0)
+          < int(nOfClass.size()) - 1
+        )
         {
-            const int eA = d.jointNodes_[size_t(j)*2*dim_]/nv;
-            const int eB = d.jointNodes_[size_t(j)*2*dim_ + 1]/nv;
-            const int k = d.elementGroup_[eA] != d.elementGroup_[eB];
-            jointClass_[j] = k;
-            hMax[k] = std::max(hMax[k], d.jointSize_[j]);
+            for (size_t k = 0; k < nOfClass.size(); ++k)
+            {
+                classJoints_[k].reserve(nOfClass[k]);
+            }
+            for (int j = 0; j < d.nJoints_; ++j)
+            {
+                classJoints_[jointClass_[j]].push_back(j);
+            }
         }
-        bool history = false;
-        for (int k = 0; k < int(jointLaws_.size()); ++k)
+        for (size_t k = 0; k < jointLaws_.size(); ++k)
         {
+            if (!jointLaws_[k]) continue;
             if (hMax[k] > 0) jointLaws_[k]->checkJointSize(hMax[k]);
-            history = history || jointLaws_[k]->canBreak();
+            if (nOfClass[k] > 0)
+            {
+                jointStateStride_ =
+                    std::max(jointStateStride_, jointLaws_[k]->stateSize());
+            }
         }
-        if (history && d.nJoints_ > 0)
+        if (jointStateStride_ > 0 && d.nJoints_ > 0)
         {
-            jointPairState_.resize(size_t(d.nJoints_)*dim_);
+            jointState_.assign
+            (
+                size_t(d.nJoints_)*dim_*jointStateStride_, 0.0
+            );
         }
         jointBreaking_.assign(d.nJoints_, -1);
         jointMode_.assign(d.nJoints_, -1);
@@ -182,7 +336,7 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
     // matching boundary loads is an equilibrium state
     {
         bool any = false;
-        for (const stVenantKirchhoff& m : materials_)
+        for (const materialConstants& m : materials_)
         {
             for (const double s : m.S0) any = any || s != 0;
         }
@@ -209,7 +363,7 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
     checkInitialStress();
 
     // Pore pressure
-    for (const stVenantKirchhoff& m : materials_)
+    for (const materialConstants& m : materials_)
     {
         poroActive_ = poroActive_ || m.poro.active();
     }
@@ -253,7 +407,7 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
 
     // Pore-water flow: a drained material or a crack flow model
     bool anyDrained = false;
-    for (const stVenantKirchhoff& m : materials_)
+    for (const materialConstants& m : materials_)
     {
         anyDrained = anyDrained || m.poro.drained;
     }
@@ -338,7 +492,7 @@ fdem::solid::~solid() = default;
 namespace
 {
     //- The state format; a change of the list below changes it
-    const char* const stateVersion = "fdemSolidState 3";
+    const char* const stateVersion = "fdemSolidState 4";
 }
 
 
@@ -360,7 +514,7 @@ void fdem::solid::transferState(Archive& ar)
     ar(fractureStep_);
     ar(dtCriticalContact_);
     ar.section("joints");
-    ar(jointPairState_);
+    ar(jointState_);
     ar(jointBreaking_);
     ar(jointMode_);
     ar(jointBreakTime_);
@@ -396,6 +550,8 @@ void fdem::solid::transferState(Archive& ar)
             c.time = time[i];
             c.position = position[i];
             c.interGrain = interGrain[i];
+            c.jointClass = c.joint >= 0 && c.joint < int(jointClass_.size())
+              ? jointClass_[c.joint] : 0;
         }
     }
     ar(nMode_);
@@ -506,7 +662,10 @@ void fdem::solid::estimateCriticalStep()
     double kj = 0;
     if (d.nJoints_ > 0)
     {
-        for (const auto& l : jointLaws_) kj = std::max(kj, l->maxPenalty());
+        for (const auto& l : jointLaws_)
+        {
+            if (l) kj = std::max(kj, l->maxPenalty());
+        }
     }
     // The water trapped in a crack stiffens it by K_f h/w_res (as a joint
     // penalty, h the joint's size): per element, its largest joint
@@ -534,7 +693,7 @@ void fdem::solid::estimateCriticalStep()
         double dt = 1e300;
         for (int e = 0; e < d.nElements_; ++e)
         {
-            const stVenantKirchhoff& m = materials_[elementMaterial_[e]];
+            const materialConstants& m = materials_[elementMaterial_[e]];
             const double M = m.pWaveModulus();
             const double kw = kWater.empty() ? 0 : kWater[e];
             const double dt0 =
@@ -566,7 +725,7 @@ double fdem::solid::stableTimeStep() const
 double fdem::solid::maxWaveSpeed() const
 {
     double c = 0;
-    for (const stVenantKirchhoff& m : materials_)
+    for (const materialConstants& m : materials_)
     {
         c = std::max(c, std::sqrt(m.pWaveModulus()/m.rho));
     }
@@ -668,48 +827,35 @@ int fdem::solid::advance(const double deltaT, const double maxStep)
 template<int Dim>
 std::array<double, 3> fdem::solid::computeForces()
 {
-    using elem = simplexElement<Dim>;
-    constexpr int nv = Dim + 1;
     const discretisation& d = *disc_;
 
-    // Elements: each writes (not adds) its own nodes, so no clearing pass
+    // Elements, by stress law: each writes (not adds) its own nodes, so
+    // no clearing pass
     using clock = std::chrono::steady_clock;
     const auto tElements = clock::now();
-    const auto es = chunkedLoop<2>
-    (
-        d.nElements_,
-        [&](const int e, std::array<double, 2>& acc)
+    std::array<double, 2> es{{0, 0}};
+    {
+        elementKernelData in = elementData();
+        in.f = &f_;
+        if (poroActive_) in.elementAlphaP = elementAlphaP_.data();
+        for (size_t k = 0; k < stressLaws_.size(); ++k)
         {
-            double xe[nv][Dim], ve[nv][Dim], fe[nv][Dim] = {};
-            for (int k = 0; k < nv; ++k)
+            elementList elements;
+            if (stressLaws_.size() == 1)
             {
-                const int n = e*nv + k;
-                for (int c = 0; c < Dim; ++c)
-                {
-                    xe[k][c] = x_[c][n];
-                    ve[k][c] = v_[c][n];
-                }
+                elements.n = d.nElements_;
             }
-            typename elem::mat DmInv;
-            for (int r = 0; r < Dim; ++r)
+            else
             {
-                for (int s = 0; s < Dim; ++s)
-                {
-                    DmInv(r, s) = d.DmInv_[r*Dim + s][e];
-                }
+                elements.index = lawElements_[k].data();
+                elements.n = int(lawElements_[k].size());
             }
-            double W, Pd, p;
-            const stVenantKirchhoff& mat = materials_[elementMaterial_[e]];
-            elem::forces(xe, ve, DmInv, d.V0_[e], mat, fe, W, Pd, p);
-            if (poroActive_) elementAlphaP_[e] = mat.poro.alpha*p;
-            for (int k = 0; k < nv; ++k)
-            {
-                for (int c = 0; c < Dim; ++c) f_[c][e*nv + k] = fe[k][c];
-            }
-            acc[0] += W;
-            acc[1] += Pd;
+            const std::array<double, 2> ek =
+                stressLaws_[k]->forces(Dim, in, elements);
+            es[0] += ek[0];
+            es[1] += ek[1];
         }
-    );
+    }
 
     const auto tJoints = clock::now();
     times_.elements += std::chrono::duration<double>(tJoints - tElements).count();
@@ -722,45 +868,39 @@ std::array<double, 3> fdem::solid::computeForces()
     if (d.nJoints_ > 0)
     {
         jointKernelData in;
-        in.jointClass = jointClass_.data();
         in.broken = jointBroken_.data();
         in.elementAlphaP = poroActive_ ? elementAlphaP_.data() : nullptr;
         if (flow_ && flow_->crackFlow()) in.wet = flow_->jointWet().data();
-        if (!jointS0_.empty())
+        if (!jointS0_.empty()) in.jointS0 = jointS0_.data();
+        if (!jointState_.empty())
         {
-            in.jointS0 = jointS0_.data();
-            for (int k = 0; k < 2; ++k)
-            {
-                in.invKn[k] = classInvKn_[k];
-                in.invKt[k] = classInvKt_[k];
-            }
-        }
-        if (!jointPairState_.empty())
-        {
-            in.state = jointPairState_.data();
+            in.state = jointState_.data();
+            in.stateStride = jointStateStride_;
             in.breaking = jointBreaking_.data();
         }
 
-        // Devirtualised where all classes have the same law type
-        const jointLaw* L[2] = {jointLaws_[0].get(), jointLaws_[1].get()};
-        const auto* e0 = dynamic_cast<const elasticJoint*>(L[0]);
-        const auto* e1 = dynamic_cast<const elasticJoint*>(L[1]);
-        const auto* c0 = dynamic_cast<const cohesiveJoint*>(L[0]);
-        const auto* c1 = dynamic_cast<const cohesiveJoint*>(L[1]);
-        std::array<double, 4> r;
-        if (e0 && e1)
+        // Each class's joints with its own law
+        std::array<double, 4> r{{0, 0, 0, 0}};
+        for (size_t k = 0; k < jointLaws_.size(); ++k)
         {
-            const elasticJoint* E[2] = {e0, e1};
-            r = jointPairForces<Dim>(d, E, in, x_, jointForce_);
-        }
-        else if (c0 && c1)
-        {
-            const cohesiveJoint* C[2] = {c0, c1};
-            r = jointPairForces<Dim>(d, C, in, x_, jointForce_);
-        }
-        else
-        {
-            r = jointPairForces<Dim>(d, L, in, x_, jointForce_);
+            jointList joints;
+            if (!classJoints_[k].empty())
+            {
+                joints.index = classJoints_[k].data();
+                joints.n = int(classJoints_[k].size());
+            }
+            else if (jointClass_[0] == k)
+            {
+                // One class has them all
+                joints.n = d.nJoints_;
+            }
+            else
+            {
+                continue;
+            }
+            const std::array<double, 4> rk =
+                jointLaws_[k]->pairForces(Dim, d, in, joints, x_, jointForce_);
+            for (int i = 0; i < 4; ++i) r[i] += rk[i];
         }
         Wj = r[0];
         fractureStep_ = r[1];
@@ -779,7 +919,7 @@ void fdem::solid::checkInitialStress() const
 {
     for (size_t k = 0; k < materials_.size(); ++k)
     {
-        const stVenantKirchhoff& m = materials_[k];
+        const materialConstants& m = materials_[k];
         bool any = false;
         for (const double s : m.S0) any = any || s != 0;
         if (!any) continue;
@@ -808,35 +948,34 @@ void fdem::solid::checkInitialStress() const
         }
 
         const std::string& name = materialNames_[k];
-        for (const auto& law : jointLaws_)
+        for (size_t k = 0; k < jointLaws_.size(); ++k)
         {
-            const auto* cj = dynamic_cast<const cohesiveJoint*>(law.get());
-            if (!cj) continue;
+            if (!jointLaws_[k]) continue;
+            const jointLaw& law = *jointLaws_[k];
             // Every plane through the principal directions of s1 and s3
             const double C = 0.5*(s1 + s3), R = 0.5*(s1 - s3);
-            double worst = -HUGE_VAL, sn = 0, tau = 0;
+            double worst = -HUGE_VAL, sn = 0, tau = 0, ft = 0, fs = 0;
             for (int i = 0; i <= 180; ++i)
             {
                 const double th = M_PI*i/180;
                 const double n = C + R*std::cos(2*th);
                 const double t = std::abs(R*std::sin(2*th));
-                const double f = std::max
-                (
-                    n/cj->ft(),
-                    t/(cj->cohesion() + std::max(0.0, -n)*cj->tanPhi())
-                );
-                if (f > worst) { worst = f; sn = n; tau = t; }
+                double fti, fsi;
+                const double f = law.strengthRatio(n, t, fti, fsi);
+                if (f > worst)
+                {
+                    worst = f; sn = n; tau = t; ft = fti; fs = fsi;
+                }
             }
             if (worst >= 1)
             {
                 throw error(msg("material '", name, "': entry 'initialStress'"
                     " (effective, pores at p0) has principal stresses ", s1,
-                    ", ", s3, " Pa, beyond the joints' strength: on the "
-                    "worst plane sigma_n = ", sn, " Pa, tau = ", tau,
-                    " Pa against ft = ", cj->ft(), " Pa, c + max(0, "
-                    "-sigma_n) tan(phi) = ", cj->cohesion()
-                    + std::max(0.0, -sn)*cj->tanPhi(), " Pa (", worst,
-                    " of it); allowed: an in-situ stress inside the "
+                    ", ", s3, " Pa, beyond the joints' strength (class '",
+                    jointClassNames_[k], "'): on the worst plane sigma_n = ",
+                    sn, " Pa, tau = ", tau, " Pa against ft = ", ft,
+                    " Pa, c + max(0, -sigma_n) tan(phi) = ", fs, " Pa (",
+                    worst, " of it); allowed: an in-situ stress inside the "
                     "envelope (an intact rock cannot carry more)"));
             }
         }
@@ -1419,7 +1558,8 @@ void fdem::solid::recordBreaking()
         c.joint = j;
         c.mode = m;
         c.time = time_;
-        c.interGrain = jointClass_[j] == 1;
+        c.interGrain = jointInterGrain_[j];
+        c.jointClass = jointClass_[j];
         for (int q = 0; q < 2*Dim; ++q)
         {
             const int n = d.jointNodes_[size_t(j)*2*Dim + q];
@@ -1437,17 +1577,17 @@ void fdem::solid::recordBreaking()
 int fdem::solid::nInterGrainJoints() const
 {
     int n = 0;
-    for (const unsigned char c : jointClass_) n += c;
+    for (const char c : jointInterGrain_) n += c;
     return n;
 }
 
 
 double fdem::solid::jointClassContactPenalty(const int cls) const
 {
-    if (cls < 0 || cls > 1)
+    if (cls < 0 || cls >= int(classKc_.size()))
     {
         throw error(msg("jointClassContactPenalty: class ", cls,
-            ": allowed 0 (intraGrain) or 1 (interGrain)"));
+            ": allowed 0 to ", int(classKc_.size()) - 1));
     }
     return classKc_[cls];
 }
@@ -1463,18 +1603,24 @@ fdem::jointStatus fdem::solid::jointState(const int j) const
 std::array<int, 3> fdem::solid::nDamagedByMode() const
 {
     std::array<int, 3> n{{0, 0, 0}};
-    if (jointPairState_.empty()) return n;
+    if (jointState_.empty()) return n;
     for (int j = 0; j < disc_->nJoints_; ++j)
     {
         if (jointBroken_[j]) continue;
-        const jointPairState* worst = nullptr;
+        const jointLaw& law = *jointLaws_[jointClass_[j]];
+        const double* worst = nullptr;
+        double Dworst = 0;
         for (int p = 0; p < dim_; ++p)
         {
-            const jointPairState& st = jointPairState_[size_t(j)*dim_ + p];
-            if (st.D > 0 && (!worst || st.D > worst->D)) worst = &st;
+            const double D = law.damage(pairState(j, p));
+            if (D > Dworst)
+            {
+                Dworst = D;
+                worst = pairState(j, p);
+            }
         }
         if (!worst) continue;
-        const int m = int(jointLaws_[jointClass_[j]]->mode(*worst));
+        const int m = int(law.mode(worst));
         if (m >= 1 && m <= 3) ++n[m - 1];
     }
     return n;
@@ -1485,11 +1631,12 @@ double fdem::solid::jointDamage(const int j) const
 {
     if (jointBroken_[j]) return 1;
     double D = 0;
-    if (!jointPairState_.empty())
+    if (!jointState_.empty())
     {
+        const jointLaw& law = *jointLaws_[jointClass_[j]];
         for (int p = 0; p < dim_; ++p)
         {
-            D = std::max(D, jointPairState_[size_t(j)*dim_ + p].D);
+            D = std::max(D, law.damage(pairState(j, p)));
         }
     }
     return std::min(D, 1.0);
@@ -1508,7 +1655,7 @@ void fdem::solid::elementPorePressure(std::vector<double>& p) const
             p[e] = flow_->elementPressure()[e];
             continue;
         }
-        const stVenantKirchhoff& m = materials_[elementMaterial_[e]];
+        const materialConstants& m = materials_[elementMaterial_[e]];
         const int nv = dim_ + 1;
         if (dim_ == 2)
         {
@@ -1710,31 +1857,23 @@ std::vector<fdem::groupLoad> fdem::solid::loads() const
 template<int Dim>
 void fdem::solid::elementStressDim(stressField& s) const
 {
-    constexpr int nv = Dim + 1;
     const discretisation& d = *disc_;
     const int nE = d.nElements_;
     for (auto& c : s.sigma) c.resize(nE);
     s.sigma1.resize(nE);
     s.sigma3.resize(nE);
 
+    const elementKernelData in = elementData();
+
     #pragma omp parallel for schedule(static) if(nE >= minParallelChunks*loopChunk)
     for (int e = 0; e < nE; ++e)
     {
-        double xe[nv][Dim];
-        for (int k = 0; k < nv; ++k)
-        {
-            for (int c = 0; c < Dim; ++c) xe[k][c] = x_[c][e*nv + k];
-        }
-        typename simplexElement<Dim>::mat DmInv;
-        for (int r = 0; r < Dim; ++r)
-        {
-            for (int q = 0; q < Dim; ++q) DmInv(r, q) = d.DmInv_[r*Dim + q][e];
-        }
         double sig[6];
-        simplexElement<Dim>::cauchy
+        stressLaws_[materials_[elementMaterial_[e]].law]->cauchy
         (
-            xe, DmInv, materials_[elementMaterial_[e]], sig,
-            flow_ && flow_->drained(e) ? flow_->elementAlphaDp(e) : 0.0
+            Dim, in, e,
+            flow_ && flow_->drained(e) ? flow_->elementAlphaDp(e) : 0.0,
+            sig
         );
         for (int c = 0; c < 6; ++c) s.sigma[c][e] = sig[c];
 
@@ -1747,6 +1886,18 @@ void fdem::solid::elementStressDim(stressField& s) const
         s.sigma1[e] = es.eigenvalues()(2);
         s.sigma3[e] = es.eigenvalues()(0);
     }
+}
+
+
+fdem::elementKernelData fdem::solid::elementData() const
+{
+    elementKernelData in;
+    in.d = disc_.get();
+    in.materials = materials_.data();
+    in.elementMaterial = elementMaterial_.data();
+    in.x = &x_;
+    in.v = &v_;
+    return in;
 }
 
 

@@ -51,7 +51,8 @@ SourceFiles
 
 #include "solidSettings.H"
 #include "conformingMesh.H"
-#include "stVenantKirchhoff.H"
+#include "materialConstants.H"
+#include "elementMaterial.H"
 #include "fragmentFinder.H"
 #include "rigidFragments.H"
 #include "leftFragments.H"
@@ -172,6 +173,9 @@ struct crack
 
     //- Inter-grain joint (its elements in different cell groups)
     bool interGrain = false;
+
+    //- Its joint class (solid::jointClassNames)
+    int jointClass = 0;
 };
 
 
@@ -440,18 +444,24 @@ public:
 
     // Fracture (cohesive joint law) and grain-based model
 
-        //- Class of each joint: 0 intra-grain (both elements in the same
-        //  cell group), 1 inter-grain
+        //- Class of each joint (index into jointClassNames(): 0 the
+        //  default 'joints', then solidSettings::jointClasses in order)
         const std::vector<unsigned char>& jointClass() const
         {
             return jointClass_;
         }
 
-        //- Number of inter-grain joints
+        //- Names of the joint classes
+        const std::vector<std::string>& jointClassNames() const
+        {
+            return jointClassNames_;
+        }
+
+        //- Number of inter-grain joints (elements in two cell groups)
         int nInterGrainJoints() const;
 
-        //- Contact penalty k_c [Pa] given for a joint class (0 intra, 1
-        //  inter; < 0: not given), for the contact
+        //- Contact penalty k_c [Pa] given for a joint class (< 0: not
+        //  given), for the contact
         double jointClassContactPenalty(int cls) const;
 
         //- State of joint j: intact (D = 0), damaged (0 < D < 1), broken
@@ -540,23 +550,35 @@ private:
         //- Owned-node discretisation (elements, joints, boundary facets)
         std::unique_ptr<discretisation> disc_;
 
-        //- Joint traction law (replaceable: cohesive law later)
+        //- Joint law per class, the classes' names and contact penalties
         std::vector<std::unique_ptr<jointLaw>> jointLaws_;
+        std::vector<std::string> jointClassNames_;
+        std::vector<double> classKc_;
 
-        //- Joint class per joint (index into jointLaws_), contact
-        //  penalty per class
+        //- Joint class per joint (index into jointLaws_), the joints of
+        //  each class (empty lists where one class has them all), and
+        //  whether a joint is inter-grain
         std::vector<unsigned char> jointClass_;
-        std::array<double, 2> classKc_{{-1, -1}};
+        std::vector<std::vector<int>> classJoints_;
+        std::vector<char> jointInterGrain_;
 
         //- In-situ stress carried by the joints (6 per joint, the mean of
-        //  the two elements' initial stress; empty when all are zero) and
-        //  1/kn, 1/kt per class (see jointKernelData::jointS0)
+        //  the two elements' initial stress; empty when all are zero; see
+        //  jointKernelData::jointS0)
         std::vector<double> jointS0_;
-        std::array<double, 2> classInvKn_{{0, 0}};
-        std::array<double, 2> classInvKt_{{0, 0}};
 
-        //- Per-pair history (laws that can break; else empty)
-        std::vector<jointPairState> jointPairState_;
+        //- Per-pair history, the laws' own (jointStateStride_ doubles a
+        //  pair, the largest stateSize() of the laws; empty when none
+        //  keeps any)
+        std::vector<double> jointState_;
+        int jointStateStride_ = 0;
+
+        //- The history of pair p of joint j
+        const double* pairState(const int j, const int p) const
+        {
+            return jointState_.data()
+              + (size_t(j)*dim_ + p)*jointStateStride_;
+        }
 
         //- Failure mode being set by the joint kernel, mode and time of
         //  breaking per joint, the broken list, counts by mode
@@ -583,8 +605,16 @@ private:
 
         //- Material of each element (index into materials_) and materials
         std::vector<int> elementMaterial_;
-        std::vector<stVenantKirchhoff> materials_;
+        std::vector<materialConstants> materials_;
         std::vector<std::string> materialNames_;
+
+        //- Stress laws (one per model named by the materials), the
+        //  elements of each (empty lists where one law has them all)
+        std::vector<std::unique_ptr<elementMaterial>> stressLaws_;
+        std::vector<std::vector<int>> lawElements_;
+
+        //- The element kernel's inputs
+        elementKernelData elementData() const;
 
         //- Lumped nodal mass rho V0/(dim+1)
         std::vector<double> mass_;

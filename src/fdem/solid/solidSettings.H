@@ -81,6 +81,17 @@ struct materialSettings
     //  thrown fragment; not applied on a restart, which reads the state)
     std::array<double, 3> initialVelocity{{0, 0, 0}};
 
+    //- Stress law of the elements (src/fdem/materials):
+    //  "stVenantKirchhoff" or "neoHookean", and its coefficients
+    //  (<model>Coeffs)
+    std::string model = "stVenantKirchhoff";
+    modelCoeffs coeffs{"stVenantKirchhoffCoeffs"};
+
+    //- Phase (mineral) of the group, for the joint classes that select
+    //  by phase (jointClassSettings::between, within); empty: the group's
+    //  own name
+    std::string phase;
+
     //- Pore-pressure model (src/fdem/poro): "none", "biotUndrained"
     //  (no flow) or "biotDrained" (Darcy flow of the pore water,
     //  src/fdem/flow)
@@ -115,6 +126,33 @@ struct jointSettings
     //  given. Not used by the joint law: a pass-through for the contact
     //  (solid::jointClassContactPenalty)
     double kc = -1;
+};
+
+
+//- A class of joints with their own law (grain-based model): which joints,
+//  by the cell groups and phases (materialSettings::phase) of their two
+//  elements
+struct jointClassSettings
+{
+    //- Which joints it takes
+    enum class selection
+    {
+        intraGrain, //!< both elements in one cell group
+        interGrain, //!< the elements in two cell groups
+        between,    //!< in two cell groups of the phases (phases[0], [1])
+        within      //!< in one cell group of the phase phases[0]
+    };
+
+    //- Name (messages, the cracks' output)
+    std::string name;
+
+    selection select = selection::interGrain;
+
+    //- The phases of between (two) and within (one)
+    std::vector<std::string> phases;
+
+    //- Its penalties and law
+    jointSettings joints;
 };
 
 
@@ -221,10 +259,9 @@ struct solidSettings
     //- Joint penalties and law (the default class)
     jointSettings joints;
 
-    //- Grain-based model: joint classes "intraGrain" (both elements in
-    //  the same cell group) and "interGrain" (different cell groups); a
-    //  class not given here uses joints
-    std::map<std::string, jointSettings> jointClasses;
+    //- Joint classes (grain-based model), each joint the first class in
+    //  this list that selects it, else joints
+    std::vector<jointClassSettings> jointClasses;
 
     //- Boundary conditions, applied in order (a later constraint on the
     //  same node component overrides an earlier one)

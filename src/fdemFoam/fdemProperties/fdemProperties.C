@@ -168,15 +168,17 @@ fdem::materialSettings Foam::fdemProperties::readMaterial
 )
 {
     fdem::materialSettings m;
+    m.model = dict.getOrDefault<word>("model", "stVenantKirchhoff");
     checkEntries
     (
         dict,
         {
             "E", "nu", "rho", "damping", "massDamping", "initialStress",
             "initialVelocity", "poroModel", "biotUndrainedCoeffs",
-            "biotDrainedCoeffs"
+            "biotDrainedCoeffs", "phase", "model", m.model + "Coeffs"
         }
     );
+    m.coeffs = readCoeffs(dict, m.model);
     m.E = getAbove(dict, "E", 0);
     // Bounds of matter (diamond 1.2e12 Pa, osmium 22,600 kg/m^3) with room
     // to spare: beyond them a typo (a missing "e-3", Pa for MPa twice)
@@ -217,6 +219,7 @@ fdem::materialSettings Foam::fdemProperties::readMaterial
     }
     m.poroModel = dict.getOrDefault<word>("poroModel", "none");
     m.poroCoeffs = readCoeffs(dict, m.poroModel);
+    m.phase = dict.getOrDefault<word>("phase", word::null);
     return m;
 }
 
@@ -266,18 +269,17 @@ fdem::modelCoeffs Foam::fdemProperties::readCoeffs
 
 fdem::jointSettings Foam::fdemProperties::readJointClass
 (
-    const dictionary& dict
+    const dictionary& dict,
+    const wordList& selection
 )
 {
     fdem::jointSettings j;
-    checkEntries
-    (
-        dict,
-        {
-            "kn", "kt", "kc", "model", "elasticCoeffs", "cohesiveCoeffs",
-            "intraGrain", "interGrain"
-        }
-    );
+    wordList allowed
+    {
+        "kn", "kt", "kc", "model", "elasticCoeffs", "cohesiveCoeffs"
+    };
+    allowed.append(selection);
+    checkEntries(dict, allowed);
     j.kn = getAbove(dict, "kn", 0);
     j.kt = getAboveOrDefault(dict, "kt", j.kn, 0);
     j.kc = getAboveOrDefault(dict, "kc", -1, 0);
@@ -441,19 +443,101 @@ void Foam::fdemProperties::readSettings()
     }
 
     const dictionary& joints = dict.subDict("joints");
-    settings_.joints = readJointClass(joints);
-    for (const word cls : {"intraGrain", "interGrain"})
+    settings_.joints =
+        readJointClass(joints, {"intraGrain", "interGrain", "classes"});
     {
-        if (joints.found(cls))
+        // A class inherits what it does not set from 'joints'
+        dictionary base(joints);
+        for (const word cls : {"intraGrain", "interGrain", "classes"})
         {
-            // A class inherits what it does not set from 'joints'
-            dictionary classDict(joints);
-            classDict.remove("intraGrain");
-            classDict.remove("interGrain");
-            const dictionary& own = joints.subDict(cls);
+            base.remove(cls);
+        }
+        using sel = fdem::jointClassSettings::selection;
+        const auto readClass = [&]
+        (
+            const dictionary& own,
+            const sel select
+        )
+        {
+            dictionary classDict(base);
             classDict.merge(own);
             classDict.name() = own.name();
-            settings_.jointClasses[cls] = readJointClass(classDict);
+            fdem::jointClassSettings c;
+            c.name = own.dictName();
+            c.select = select;
+            c.joints = readJointClass
+            (
+                classDict,
+                select == sel::between ? wordList{"between"}
+              : select == sel::within ? wordList{"within"} : wordList()
+            );
+            return c;
+        };
+
+        // By phase, in the order given: before intraGrain and interGrain
+        if (joints.found("classes"))
+        {
+            const dictionary& classes = joints.subDict("classes");
+            for (const entry& e : classes)
+            {
+                if (!e.isDict())
+                {
+                    FatalIOErrorInFunction(classes)
+                        << "entry '" << e.keyword() << "' in "
+                        << classes.name() << " is not a dictionary: allowed"
+                        << " one sub-dictionary per joint class, with"
+                        << " 'between (phaseA phaseB)' or 'within phase'"
+                        << exit(FatalIOError);
+                }
+                const dictionary& own = e.dict();
+                const bool between = own.found("between");
+                const bool within = own.found("within");
+                if (between == within)
+                {
+                    FatalIOErrorInFunction(own)
+                        << "joint class " << own.name() << ": "
+                        << (between ? "both" : "neither of") << " 'between'"
+                        << " and 'within' given: allowed one, between"
+                        << " (phaseA phaseB) for the joints between two cell"
+                        << " groups of these phases, within phase for the"
+                        << " joints inside one cell group of it (a"
+                        << " material's phase: its entry 'phase', default"
+                        << " the cell group's name)" << exit(FatalIOError);
+                }
+                fdem::jointClassSettings c =
+                    readClass(own, between ? sel::between : sel::within);
+                if (between)
+                {
+                    const wordList ph = own.get<wordList>("between");
+                    if (ph.size() != 2)
+                    {
+                        FatalIOErrorInFunction(own)
+                            << "entry 'between' = " << ph << " in "
+                            << own.name() << ": allowed two phases"
+                            << exit(FatalIOError);
+                    }
+                    c.phases = {ph[0], ph[1]};
+                }
+                else
+                {
+                    c.phases = {own.get<word>("within")};
+                }
+                settings_.jointClasses.push_back(c);
+            }
+        }
+        if (joints.found("intraGrain"))
+        {
+            settings_.jointClasses.push_back
+            (
+                readClass(joints.subDict("intraGrain"), sel::intraGrain)
+            );
+        }
+        if (joints.found("interGrain"))
+        {
+            settings_.jointClasses.push_back
+            (
+                readClass(joints.subDict("interGrain"), sel::interGrain)
+            );
         }
     }
 

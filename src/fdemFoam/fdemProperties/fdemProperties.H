@@ -29,6 +29,8 @@ Usage
             massDamping     0;             // mass damping alpha [1/s]
             initialStress   (0 0 0 0 0 0); // in-situ (xx xy xz yy yz zz) [Pa]
             initialVelocity (0 0 0);       // of the group's nodes at t = 0 [m/s]
+            phase           quartz;        // for joint classes (default: group name)
+            model           stVenantKirchhoff; // stress law: stVenantKirchhoff | neoHookean
             poroModel       none;          // none | biotUndrained | biotDrained
             biotUndrainedCoeffs
             {
@@ -67,6 +69,13 @@ Usage
         // (optional; each as 'joints', missing entries taken from joints)
         intraGrain { kn 415.5e9; cohesiveCoeffs { ft 48e6; ... } }
         interGrain { kn 2.77e9;  cohesiveCoeffs { ft 12e6; ... } }
+        // More classes, by the phases (materials' 'phase') they join;
+        // first match first, before intraGrain and interGrain
+        classes
+        {
+            quartzFeldspar { between (quartz feldspar); cohesiveCoeffs { ft 8e6; ... } }
+            feldspar       { within feldspar; kn 300e9; }
+        }
     }
 
     contact
@@ -134,6 +143,8 @@ Usage
         massDamping     | mass-proportional damping [1/s], >= 0 | no      | 0
         initialStress   | in-situ stress, symmTensor (xx xy xz yy yz zz) [Pa], tension positive | no | 0
         initialVelocity | velocity of the group's nodes at the start [m/s] (a thrown fragment; a restart reads the state instead) | no | (0 0 0)
+        phase           | the group's phase (mineral), which joint classes select by | no | the group's name
+        model (materials) | stress law of the elements: stVenantKirchhoff (S = lambda tr(E) I + 2 G E) or neoHookean (compressible, W = G/2 (tr C - 3) - G ln J + lambda/2 (ln J)^2: bounded as J -> 0), both from E, nu | no | stVenantKirchhoff
         poroModel       | pore pressure: none, biotUndrained or biotDrained (Darcy flow) | no | none
         biotUndrainedCoeffs | B (0 < B <= 1), nuU (nu < nuU < 0.5), p0 [Pa, compression positive], pMin [Pa] < p0 | with biotUndrained | nuU = nu/0.6, p0 = 0, pMin = -1e5
         biotDrainedCoeffs | permeability [m^2] >= 0; B and nuU as biotUndrained, or porosity (0..1) and Ks [Pa] (Biot-Gassmann); p0 [Pa]; forchheimer beta [1/m] >= 0 | with biotDrained | p0 = 0, forchheimer 0 (Darcy)
@@ -143,7 +154,10 @@ Usage
         kc              | contact penalty of the class [Pa]    | no       |
         model (joints)  | joint law: elastic or cohesive       | no       | elastic
         cohesiveCoeffs  | ft, c [Pa], phi [deg] or kMu, GI, GII [J/m^2], softening (munjiza, linear) | with cohesive |
-        intraGrain, interGrain | joint classes of the grain-based model | no | joints
+        intraGrain, interGrain | joint classes of the grain-based model: the joints inside one cell group, between two | no | joints
+        classes         | more joint classes, each a dictionary as joints (missing entries from joints) with its selection; a joint takes the first class that selects it (classes in order, then intraGrain, interGrain), else joints | no |
+        between         | (classes) the joints between two cell groups of these two phases (the same twice: grain boundaries of one phase) | one of |
+        within          | (classes) the joints inside one cell group of this phase | them |
         contact         | contact model and its Coeffs         | no       | none
         model (contact) | none or penalty                      | no       | none
         penaltyCoeffs   | kc [Pa], friction, kt, stickFactor, buffer [m] | with penalty |
@@ -220,8 +234,13 @@ class fdemProperties
         //- Read one material sub-dictionary
         static fdem::materialSettings readMaterial(const dictionary& dict);
 
-        //- Read a joint class (joints, intraGrain, interGrain)
-        static fdem::jointSettings readJointClass(const dictionary& dict);
+        //- Read a joint class (joints, intraGrain, interGrain, classes'
+        //  entries), allowing the entries that select its joints
+        static fdem::jointSettings readJointClass
+        (
+            const dictionary& dict,
+            const wordList& selection
+        );
 
         //- The <model>Coeffs sub-dictionary of a selected model, as the
         //  core's modelCoeffs (scalars and words); empty if absent

@@ -494,8 +494,22 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
         << properties_->meshFile().name() << ": "
         << solid_->nElements() << " elements, " << solid_->nNodes()
         << " element-owned nodes, " << solid_->nJoints() << " joints, "
-        << solid_->nBoundaryFacets() << " boundary facets" << nl
-        << "    stable time step " << solid_->stableTimeStep() << " s"
+        << solid_->nBoundaryFacets() << " boundary facets" << nl;
+    if (solid_->jointClassNames().size() > 1)
+    {
+        // What each class took: a class that selects nothing is a typo's
+        // sign (a phase of no grain boundary)
+        labelList n(solid_->jointClassNames().size(), Zero);
+        for (const unsigned char c : solid_->jointClass()) ++n[c];
+        Info<< "    joints by class:";
+        forAll(n, k)
+        {
+            Info<< (k ? ", " : " ") << solid_->jointClassNames()[k].c_str()
+                << ' ' << n[k];
+        }
+        Info<< nl;
+    }
+    Info<< "    stable time step " << solid_->stableTimeStep() << " s"
         << " (safety factor " << properties_->settings().safetyFactor
         << ")";
     const scalar dtSolid =

@@ -202,7 +202,7 @@ Foam::fileName Foam::solidVtkOutput::writeCracks
     // The facet of each broken joint on its first side: nodes 0, 2 (, 4)
     std::vector<double> x, y, z;
     std::vector<int> connectivity;
-    std::vector<int> mode(nCracks), interGrain(nCracks);
+    std::vector<int> mode(nCracks), interGrain(nCracks), jointClass(nCracks);
     std::vector<double> breakTime(nCracks);
     for (int i = 0; i < nCracks; ++i)
     {
@@ -218,6 +218,7 @@ Foam::fileName Foam::solidVtkOutput::writeCracks
         mode[i] = cracks[i].mode;
         breakTime[i] = cracks[i].time;
         interGrain[i] = cracks[i].interGrain;
+        jointClass[i] = cracks[i].jointClass;
     }
 
     fdem::vtkWriter vtk
@@ -236,6 +237,10 @@ Foam::fileName Foam::solidVtkOutput::writeCracks
     vtk.addCellData("mode", mode);
     vtk.addCellData("time", breakTime);
     vtk.addCellData("interGrain", interGrain);
+    if (solid.jointClassNames().size() > 1)
+    {
+        vtk.addCellData("jointClass", jointClass);
+    }
 
     const fileName file =
         dir/(name_ + "Cracks_" + Foam::name(frame) + ".vtu");

@@ -23,7 +23,9 @@ Description
     The broken joints are a dataset of their own, VTK/<name>Cracks/ and
     VTK/<name>Cracks.pvd: one line (2D) or triangle (3D) per broken joint,
     on its first side's current nodes, with cell data mode (1 tensile,
-    2 shear, 3 mixed), time [s] of breaking and interGrain (0 or 1).
+    2 shear, 3 mixed), time [s] of breaking, interGrain (0 or 1) and,
+    where there are joint classes, jointClass (0 'joints', then the
+    classes in the order fdemSolid prints them).
     In parallel every processor holds the whole solid: the master writes
     it, into the case's VTK/ (caseDir: the global case).
 

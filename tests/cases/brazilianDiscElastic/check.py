@@ -15,6 +15,12 @@ Checks:
   <= 0.12 and <= 0.05 (measured 0.102, 0.041);
 - hondrosConverges: both measures fall by a third or more from the coarse
   to the fine mesh (the element's constant stress: first order);
+- neoHookeanSmallStrain: the coarse Hondros disc with the neo-Hookean
+  stress law (materials/rock/model): its diameter bins differ from St
+  Venant-Kirchhoff's by at most the largest strain (38 MPa / E =
+  2e-3: the laws part at second order in the strain) of max(|exact|, s0),
+  and do differ (> 1e-9: the law was switched);
+- badMaterialModel: an unknown stress law is refused listing the laws;
   (The platens of the tutorial are not Hondros' load: a rigid jaw loads
   the arc's edges most; its centre sigma_xx is 0.95-0.96 s0 against
   Hondros' 0.97-0.98, a pair of edge loads giving 0.973: so no check of
@@ -101,6 +107,26 @@ for h, tolCentre, tolAll in (('5e-4', 0.04, 0.12), ('2.5e-4', 0.015, 0.05)):
            f'{whole:.4f} of max(|exact|, s0) (tol {tolAll}); s0 = {s0/1e6:.4g} MPa; '
            f'y/R: sigma_xx/s0 FDEM/exact {prof}')
 (cc, wc), (cf, wf) = errors['5e-4'], errors['2.5e-4']
+
+hn = os.path.join(run, 'hondrosNeoHookean')
+ldn = table(hn, 'loads')[-1]
+Pn = 0.5 * (ldn['bottom_Fy'] - ldn['top_Fy'])
+hs = os.path.join(run, 'hondros5e-4')
+lds = table(hs, 'loads')[-1]
+Ps = 0.5 * (lds['bottom_Fy'] - lds['top_Fy'])
+sv = brazilian.diameter_profile(last_vtu(hs), Ps, R, alpha, strip=5e-4)
+nh = brazilian.diameter_profile(last_vtu(hn), Pn, R, alpha, strip=5e-4)
+s0 = 2 * Ps / (math.pi * D)
+diff = max(max(abs(a['fdem_xx'] - b['fdem_xx']) / max(abs(a['exact_xx']), s0),
+               abs(a['fdem_yy'] - b['fdem_yy']) / max(abs(a['exact_yy']), s0))
+           for a, b in zip(sv, nh))
+strain = 3.8e7 / 19.5e9
+c.true('neoHookeanSmallStrain', len(nh) == len(sv) == 10 and 1e-9 < diff <= strain,
+       f'diameter bins neoHookean against stVenantKirchhoff: largest difference {diff:.3g} of '
+       f'max(|exact|, s0) (tol the strain {strain:.3g}, and > 1e-9)')
+c.refused('badMaterialModel', os.path.join(run, 'badMaterialModel'), 'log.fdemSolidFoam',
+          ("material 'rock'", "element material (entry 'model') 'hooke'",
+           'allowed (neoHookean stVenantKirchhoff)'))
 c.true('hondrosConverges', cf <= cc / 1.5 and wf <= wc / 1.5,
        f'h 0.5 -> 0.25 mm: central {cc:.4f} -> {cf:.4f} s0, every bin {wc:.4f} -> {wf:.4f} '
        '(each to 1/1.5 or less)')

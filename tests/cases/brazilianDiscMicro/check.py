@@ -41,9 +41,17 @@ Checks (no number taken from a run; the tolerances' reasons):
   cracks); and the band holds broken joints in each quarter of the
   diameter (y/R in [-1, -0.5), [-0.5, 0), [0, 0.5), [0.5, 1]): a crack
   from jaw to jaw through the centre.
+- jointClasses: the solver's count of joints by class (its log) puts every
+  joint in intraGrain or interGrain (none left to 'joints'), and the
+  inter-grain share is the mesh's (counted here from the .msh: inner
+  edges between two cell groups) to 1e-12.
+- badClassBoth, badClassPhase: a joint class by phase given both
+  'between' and 'within', and one between quartz and a phase no grain has
+  (feldspar), are refused naming the cause.
 """
 import glob
 import math
+import re
 import os
 import sys
 
@@ -103,6 +111,23 @@ c.true('porosityWeakens', Pd.max() > P[k],
        f'(porous indirect strength {2*P[k]/(math.pi*D)/1e6:.3g} MPa)')
 c.true('split', P[-1] < 0.7*P[k],
        f'porous platen load at the end {P[-1]/1e3:.4g} kN/m = {100*P[-1]/P[k]:.0f} % of the peak (< 70 %)')
+log = open(os.path.join(porous, 'log.fdemSolidFoam')).read()
+nj = re.search(r' (\d+) joints, ', log)
+byClass = re.search(r'joints by class: joints (\d+), intraGrain (\d+), interGrain (\d+)', log)
+if nj is None or byClass is None:
+    c.true('jointClasses', False, 'no joint count or joints by class in log.fdemSolidFoam')
+else:
+    nJ = int(nj.group(1))
+    n0, nIntra, nInter = (int(g) for g in byClass.groups())
+    share = nInter/max(nJ, 1)
+    c.true('jointClasses', n0 == 0 and nIntra + nInter == nJ
+           and abs(share - meshInterShare(porous)) <= 1e-12,
+           f'{nJ} joints: joints {n0}, intraGrain {nIntra}, interGrain {nInter} (share {share:.6f} '
+           f'against the mesh\'s {meshInterShare(porous):.6f})')
+c.refused('badClassBoth', os.path.join(os.path.dirname(porous), 'badClassBoth'), 'log.fdemSolidFoam',
+          ("joint class", "both 'between' and 'within' given", 'allowed one'), 'FOAM FATAL IO ERROR')
+c.refused('badClassPhase', os.path.join(os.path.dirname(porous), 'badClassPhase'), 'log.fdemSolidFoam',
+          ("joint class 'boundaries'", "phase 'feldspar' is no material's", 'quartz'))
 cr = cracks(porous)
 if cr is None:
     c.true('cracks', False, 'no broken joint in the porous disc')

@@ -54,7 +54,7 @@ struct strip
 {
     fdem::conformingMesh mesh;
     fdem::discretisation d;
-    std::vector<fdem::stVenantKirchhoff> materials;
+    std::vector<fdem::materialConstants> materials;
     std::vector<int> elementMaterial;
     fdem::flowSettings flow;
     std::array<std::vector<double>, 3> x;
@@ -67,7 +67,7 @@ struct strip
     {
         fdem::materialSettings m;
         m.E = 20e9; m.nu = 0.25; m.rho = 2000;
-        materials.push_back(fdem::stVenantKirchhoff::from(m, flow.fluid, "solid"));
+        materials.push_back(fdem::materialConstants::from(m, flow.fluid, "solid"));
         flow.crackFlowModel = "cubicLaw";
         flow.crackFlowCoeffs.set("residualAperture", w);
         x = d.X0_;

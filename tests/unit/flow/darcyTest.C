@@ -38,8 +38,8 @@ double steadyFlux(const double k, const double beta, const int nSolves, double* 
     m.poroCoeffs.set("porosity", 0.2);
     m.poroCoeffs.set("Ks", 37e9);
     m.poroCoeffs.set("forchheimer", beta);
-    std::vector<fdem::stVenantKirchhoff> materials
-        {fdem::stVenantKirchhoff::from(m, flow.fluid, "solid")};
+    std::vector<fdem::materialConstants> materials
+        {fdem::materialConstants::from(m, flow.fluid, "solid")};
     const std::vector<int> elementMaterial(d.nElements_, 0);
     std::vector<int> fixed;
     std::vector<double> values;

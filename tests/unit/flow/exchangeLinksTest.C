@@ -33,7 +33,7 @@ struct column
     fdem::conformingMesh mesh;
     fdem::discretisation d;
     fdem::flowSettings flow;
-    std::vector<fdem::stVenantKirchhoff> materials;
+    std::vector<fdem::materialConstants> materials;
     std::unique_ptr<fdem::poreFlow> f;
     std::vector<int> topNodes;
     std::vector<double> damage;
@@ -44,7 +44,7 @@ struct column
         d(mesh)
     {
         const fdem::materialSettings m = drainedRock(19.5e9, 0.265, 1e-12, 0.22, 37e9);
-        materials.push_back(fdem::stVenantKirchhoff::from(m, flow.fluid, "solid"));
+        materials.push_back(fdem::materialConstants::from(m, flow.fluid, "solid"));
         const std::vector<int> elementMaterial(d.nElements_, 0);
         f.reset(new fdem::poreFlow(d, flow, elementMaterial, materials, {}, {}));
         for (int i = 0; i < mesh.nPoints(); ++i)

@@ -233,9 +233,9 @@ TEST(poreChambers, waterGivenToTheCracksLeavesThePore)
     flow.crackFlowModel = "cubicLaw";
     flow.crackFlowCoeffs.set("residualAperture", 1e-5);
     flow.interval = 1;
-    const std::vector<fdem::stVenantKirchhoff> materials
+    const std::vector<fdem::materialConstants> materials
     {
-        fdem::stVenantKirchhoff::from(m, flow.fluid, "solid")
+        fdem::materialConstants::from(m, flow.fluid, "solid")
     };
     fdem::poreFlow f(d, flow, std::vector<int>(d.nElements_, 0), materials, {}, {});
     fdem::poreChambers* ch = f.chambers();

@@ -138,8 +138,15 @@ TEST(brazilianFracture, grainBasedInterGrainFailure)
         j.coeffs.set("GI", GI); j.coeffs.set("GII", GII);
         return j;
     };
-    set.jointClasses["intraGrain"] = cls(415.5e9, 48e6, 100e6, 907, 1814);
-    set.jointClasses["interGrain"] = cls(2.77e9, 12e6, 50e6, 36.3, 907);
+    using sel = fdem::jointClassSettings::selection;
+    set.jointClasses.push_back
+    (
+        {"intraGrain", sel::intraGrain, {}, cls(415.5e9, 48e6, 100e6, 907, 1814)}
+    );
+    set.jointClasses.push_back
+    (
+        {"interGrain", sel::interGrain, {}, cls(2.77e9, 12e6, 50e6, 36.3, 907)}
+    );
     const discRun r = loadDisc(mesh, set, R, 0.3, 60, 5e-4);
 
     int nInterBroken = 0;

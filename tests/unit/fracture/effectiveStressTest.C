@@ -52,7 +52,7 @@ double normalTraction
     double dn,
     double s,
     double aP,
-    fdem::jointPairState& st,
+    fdem::cohesiveJoint::pairState& st,
     double* energy = nullptr,
     double* shear = nullptr
 )
@@ -74,7 +74,7 @@ TEST(effectiveStress, elasticUnchanged)
     const double an = j.kn()/h;
     for (const double sigma : {-30e6, -5e6, 0.0, 1e6})
     {
-        fdem::jointPairState s0, s1;
+        fdem::cohesiveJoint::pairState s0, s1;
         double e0, e1;
         const double t0 = normalTraction(j, sigma/an, 0, 0, s0, &e0);
         const double t1 = normalTraction(j, sigma/an, 0, 1.5e6, s1, &e1);
@@ -94,7 +94,7 @@ TEST(effectiveStress, tensilePeakShifted)
     const double an = j.kn()/h;
     for (const double aP : {2e6, 0.0, -1e6, 10e6})
     {
-        fdem::jointPairState st;
+        fdem::cohesiveJoint::pairState st;
         double peak = -1e300, atFirstDamage = 0;
         // From 20 MPa of total compression to well past the peak
         const double d0 = -20e6/an, d1 = j.criticalOpening(h);
@@ -127,7 +127,7 @@ TEST(effectiveStress, shearStrengthOnEffectiveNormal)
     double tau;
     // Slip just past the peak, opening at total -20 MPa: the cap
     const double fs = gildehaus::c + (-sigma - aP)*j.tanPhi();
-    fdem::jointPairState st2;
+    fdem::cohesiveJoint::pairState st2;
     const double slip = 1.0001*fs*h/j.kt();
     normalTraction(j, sigma/an, slip, aP, st2, nullptr, &tau);
     std::printf("  slip cap %.6e Pa vs c + (20 - 8) MPa tan(phi) = %.6e (damage %.2e)\n",
@@ -135,7 +135,7 @@ TEST(effectiveStress, shearStrengthOnEffectiveNormal)
     EXPECT_GT(st2.D, 0);
     EXPECT_NEAR(tau/fs, 1, 1e-3);
     // Just below the cap: elastic, no damage
-    fdem::jointPairState st3;
+    fdem::cohesiveJoint::pairState st3;
     normalTraction(j, sigma/an, 0.999*fs*h/j.kt(), aP, st3, nullptr, &tau);
     EXPECT_EQ(st3.D, 0);
     EXPECT_NEAR(tau, 0.999*fs, 1e-9*fs);
@@ -147,7 +147,7 @@ TEST(effectiveStress, tractionIsEnergyDerivative)
     const fdem::cohesiveJoint j = law();
     const double aP = 3e6;
     // Soften to D ~ 0.3, then unload: D fixed below that opening
-    fdem::jointPairState st;
+    fdem::cohesiveJoint::pairState st;
     const double dp = j.peakOpening(h) - aP*h/j.kn();
     const double dSoft = dp + 0.3*(j.criticalOpening(h) - j.peakOpening(h));
     normalTraction(j, dSoft, 0, aP, st);
@@ -156,7 +156,7 @@ TEST(effectiveStress, tractionIsEnergyDerivative)
     for (const double f : {-2.0, -0.5, 0.2, 0.5, 0.9})
     {
         const double dn = f*dSoft, eps = 1e-6*dSoft;
-        fdem::jointPairState a = st, b = st, c = st;
+        fdem::cohesiveJoint::pairState a = st, b = st, c = st;
         double ea, eb;
         const double t = normalTraction(j, dn, 0, aP, c);
         normalTraction(j, dn + eps, 0, aP, a, &ea);

@@ -64,10 +64,19 @@ TEST(fractureSettings, selectionAndErrors)
     const std::string e5 = errorOf([&]() { fdem::solid s(m, set); });
     EXPECT_NE(e5.find("munjiza linear"), std::string::npos) << e5;
 
+    // A class by a phase no material has (a typo) names the phases there
     set = baseSettings();
-    set.jointClasses["grain"] = set.joints;
+    set.jointClasses.push_back
+    (
+        {
+            "quartzFeldspar", fdem::jointClassSettings::selection::between,
+            {"quartz", "feldspr"}, set.joints
+        }
+    );
+    set.materials["solid"].phase = "quartz";
     const std::string e6 = errorOf([&]() { fdem::solid s(m, set); });
-    EXPECT_NE(e6.find("intraGrain interGrain"), std::string::npos) << e6;
+    EXPECT_NE(e6.find("phase 'feldspr' is no material's"), std::string::npos) << e6;
+    EXPECT_NE(e6.find("quartz"), std::string::npos) << e6;
 
     // nu = 0.35: default nu_u = nu/0.6 > 0.5
     set = baseSettings();

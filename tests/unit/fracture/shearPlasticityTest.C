@@ -42,7 +42,7 @@ template<class Path>
 std::array<double, 3> drive(const fdem::cohesiveJoint& j, Path&& path, double& D)
 {
     const double n[3] = {0, 1, 0};
-    fdem::jointPairState st;
+    fdem::cohesiveJoint::pairState st;
     double W = 0, diss = 0, psi = 0, tPrev[3] = {0, 0, 0}, dPrev[3] = {0, 0, 0};
     const int N = 200000;
     for (int i = 0; i <= N; ++i)
@@ -98,7 +98,7 @@ TEST(shearPlasticity, plasticSlipTurnsWithTheJoint)
     const double dtp = gildehaus::c/(j.kt()/h);
     // Slip past the peak along x (normal y), then back a little: plastic
     // slip kept, elastic traction below the cap
-    fdem::jointPairState st;
+    fdem::cohesiveJoint::pairState st;
     const double n0[3] = {0, 1, 0};
     double t0[3], dp;
     const double d1[3] = {3*dtp, 0, 0};
@@ -107,7 +107,7 @@ TEST(shearPlasticity, plasticSlipTurnsWithTheJoint)
     const double e0 = j.traction(d2, n0, h, 0, st, t0, dp);
     // The same state turned through 30 degrees about z
     const double c = std::cos(pi/6), s = std::sin(pi/6);
-    fdem::jointPairState st2 = st;
+    fdem::cohesiveJoint::pairState st2 = st;
     const double n1[3] = {-s, c, 0};
     const double d3[3] = {c*2.5*dtp, s*2.5*dtp, 0};
     double t1[3];

@@ -9,10 +9,14 @@ Description
     Dim = 3: tetrahedron), finite strain:
 
         F = Ds Dm^-1     (current / reference edge vectors X_k - X_0)
-        P = F S + J sigma_visc F^-T
+        E = (F^T F - I)/2
+        P = F (S(F) + S0) + J sigma_visc F^-T
+        W = W(F) + S0:E
         f_k = -V0 P Dm^-T e_k,  f_0 = -sum_k f_k
 
-    with S, sigma_visc from stVenantKirchhoff, plus the undrained pore term
+    with S(F), W(F) the stress law's (Law: fdem::stVenantKirchhoff,
+    fdem::neoHookean; in 2D plane strain, F_zz = 1), S0 and sigma_visc
+    from materialConstants, plus the undrained pore term
     P_p = -alpha (p - p0) F^-T when the material has pore pressure (see
     biotUndrained). A drained material's pore term (biotDrained: p from
     fdem::poreFlow) is not in forces(): poreForces() gives it on its own,
@@ -24,7 +28,7 @@ Description
 #ifndef fdem_simplexElement_H
 #define fdem_simplexElement_H
 
-#include "stVenantKirchhoff.H"
+#include "materialConstants.H"
 
 #include <Eigen/Dense>
 
@@ -39,7 +43,7 @@ struct simplexElement
     using mat = Eigen::Matrix<double, Dim, Dim>;
 
     //- In-plane part of the pre-stress as a matrix
-    static inline mat preStress(const stVenantKirchhoff& m)
+    static inline mat preStress(const materialConstants& m)
     {
         mat S0;
         if constexpr (Dim == 2)
@@ -55,29 +59,38 @@ struct simplexElement
         return S0;
     }
 
-    //- Green-Lagrange strain and PK2 stress (in-plane) from F
+    //- Green-Lagrange strain, PK2 stress (in-plane, with the pre-stress),
+    //  the law's energy per reference volume and its out-of-plane PK2
+    //  S_zz (2D, plane strain; without the pre-stress) from F
+    template<class Law>
     static inline void strainStress
     (
         const mat& F,
-        const stVenantKirchhoff& m,
+        const Law& law,
+        const materialConstants& m,
         mat& E,
-        mat& S
+        mat& S,
+        double& W,
+        double& Szz
     )
     {
         E = 0.5*(F.transpose()*F - mat::Identity());
-        S = (m.lambda*E.trace())*mat::Identity() + (2*m.G)*E + preStress(m);
+        law.template stress<Dim>(F, E, m, S, W, Szz);
+        S += preStress(m);
     }
 
     //- Nodal forces f (added to), elastic energy W, damping power Pd and
     //  pore pressure p (p0 without pore pressure) of one element. x, v:
     //  current positions, velocities of its nodes
+    template<class Law>
     static inline void forces
     (
         const double x[Dim + 1][Dim],
         const double v[Dim + 1][Dim],
         const mat& DmInv,
         const double V0,
-        const stVenantKirchhoff& m,
+        const Law& law,
+        const materialConstants& m,
         double f[Dim + 1][Dim],
         double& W,
         double& Pd,
@@ -91,10 +104,9 @@ struct simplexElement
         }
         const mat F = Ds*DmInv;
         mat E, S;
-        strainStress(F, m, E, S);
-        const double trE = E.trace();
-        W = V0*(0.5*m.lambda*trE*trE + m.G*E.squaredNorm()
-          + (preStress(m).cwiseProduct(E)).sum());
+        double Wl, Szz;
+        strainStress(F, law, m, E, S, Wl, Szz);
+        W = V0*(Wl + (preStress(m).cwiseProduct(E)).sum());
 
         mat P = F*S;
         p = m.poro.p0;
@@ -200,7 +212,7 @@ struct simplexElement
     (
         const double x[Dim + 1][Dim],
         const mat& DmInv,
-        const stVenantKirchhoff& m
+        const materialConstants& m
     )
     {
         if (!(m.poro.BKu > 0) || m.poro.drained) return m.poro.p0;
@@ -216,11 +228,13 @@ struct simplexElement
     //- Cauchy stress xx yy zz xy yz xz (elastic + pre-stress + pore
     //  pressure: the total stress); alphaDpDrained = alpha (p - p0) of a
     //  drained material (poreFlow's p)
+    template<class Law>
     static inline void cauchy
     (
         const double x[Dim + 1][Dim],
         const mat& DmInv,
-        const stVenantKirchhoff& m,
+        const Law& law,
+        const materialConstants& m,
         double sigma[6],
         const double alphaDpDrained = 0
     )
@@ -232,7 +246,8 @@ struct simplexElement
         }
         const mat F = Ds*DmInv;
         mat E, S;
-        strainStress(F, m, E, S);
+        double W, Szz;
+        strainStress(F, law, m, E, S, W, Szz);
         const double J = F.determinant();
         mat s = F*S*F.transpose()/J;
         double sp = 0;
@@ -251,7 +266,7 @@ struct simplexElement
         {
             sigma[0] = s(0, 0);
             sigma[1] = s(1, 1);
-            sigma[2] = (m.lambda*E.trace() + m.S0[2])/J + sp;
+            sigma[2] = (Szz + m.S0[2])/J + sp;
             sigma[3] = s(0, 1);
             sigma[4] = 0;
             sigma[5] = 0;

@@ -53,7 +53,7 @@ fdem::poreFlow::poreFlow
     const discretisation& d,
     const flowSettings& settings,
     const std::vector<int>& elementMaterial,
-    const std::vector<stVenantKirchhoff>& materials,
+    const std::vector<materialConstants>& materials,
     const std::vector<int>& fixedPoints,
     const std::vector<double>& fixedValues
 )

@@ -106,7 +106,7 @@ SourceFiles
 
 #include "discretisation.H"
 #include "solidSettings.H"
-#include "stVenantKirchhoff.H"
+#include "materialConstants.H"
 #include "crackFlowModel.H"
 #include "poreChambers.H"
 
@@ -370,7 +370,7 @@ public:
         const discretisation& d,
         const flowSettings& settings,
         const std::vector<int>& elementMaterial,
-        const std::vector<stVenantKirchhoff>& materials,
+        const std::vector<materialConstants>& materials,
         const std::vector<int>& fixedPoints,
         const std::vector<double>& fixedValues
     );

@@ -105,7 +105,7 @@ SourceFiles
 #ifndef fdem_cohesiveJoint_H
 #define fdem_cohesiveJoint_H
 
-#include "jointLaw.H"
+#include "jointKernel.H"
 
 #include <cmath>
 
@@ -114,9 +114,41 @@ namespace fdem
 
 class cohesiveJoint final
 :
-    public jointLaw
+    public jointLawKernel<cohesiveJoint>
 {
 public:
+
+    //- History of one matched node pair (damage variables, irreversible)
+    struct pairState
+    {
+        //- Largest combined damage D = sqrt(D_I^2 + D_II^2) reached [-];
+        //  D >= 1: the pair (and so its joint) is broken
+        double D = 0;
+
+        //- Opening and slip parts D_I, D_II at the state where D was
+        //  reached
+        double DI = 0;
+        double DII = 0;
+
+        //- Plastic (frictional) slip vector [m], in the joint's plane, the
+        //  accumulated plastic slip [m] and the joint's normal when sp was
+        //  last updated (sp turns with it)
+        double sp[3] = {0, 0, 0};
+        double kappa = 0;
+        double nSp[3] = {0, 0, 0};
+
+        //- Length of the elastic slip at the last evaluation [m] (for the
+        //  plastic work over a step)
+        double seLast = 0;
+    };
+
+    //- A pair's state in the solid's state array
+    static pairState& stateOf(double* p)
+    {
+        return *reinterpret_cast<pairState*>(p);
+    }
+
+    static double damageOf(const pairState& st) { return st.D; }
 
     //- Softening curves
     enum class softeningCurve { munjiza, linear };
@@ -208,16 +240,23 @@ public:
 
     std::string type() const override { return "cohesive"; }
 
+    //- Traction t [Pa] on side A of a pair from the opening
+    //  delta = x_b - x_a [m], the current unit normal n (A to B), the joint
+    //  size h [m] and the pore-pressure shift alphaP = alpha p [Pa] (mean
+    //  of the two elements; effective normal stress = sigma_n + alphaP,
+    //  tension positive). Updates the pair history st; returns the stored
+    //  energy per area [J/m^2] and sets dissipated [J/m^2] to the energy
+    //  dissipated by damage growth and plastic slip in this evaluation.
     double traction
     (
         const double delta[3],
         const double n[3],
         double h,
         double alphaP,
-        jointPairState& st,
+        pairState& st,
         double t[3],
         double& dissipated
-    ) const override
+    ) const
     {
         dissipated = 0;
         if (st.D >= 1)
@@ -321,20 +360,47 @@ public:
 
     double maxPenalty() const override { return kn_ > kt_ ? kn_ : kt_; }
 
+    //- Stored energy per area [J/m^2] of the pair's compression (opening
+    //  delta.n < 0): released, not as fracture, when the joint breaks
+    //  closed
     double compressionEnergy
     (
         const double delta[3],
         const double n[3],
         const double h
-    ) const override
+    ) const
     {
         const double dn = delta[0]*n[0] + delta[1]*n[1] + delta[2]*n[2];
         return dn < 0 ? 0.5*kn_/h*dn*dn : 0;
     }
 
-    bool canBreak() const override { return true; }
+    void inSituOffset
+    (
+        const double t0[3],
+        const double n[3],
+        const double h,
+        double offset[3],
+        double& energy
+    ) const override
+    {
+        penaltyInSituOffset(1/kn_, 1/kt_, t0, n, h, offset, energy);
+    }
 
-    failureMode mode(const jointPairState& st) const override
+    double strengthRatio
+    (
+        const double sigmaN,
+        const double tau,
+        double& ft,
+        double& fs
+    ) const override
+    {
+        ft = ft_;
+        fs = c_ + std::max(0.0, -sigmaN)*tanPhi_;
+        return std::max(sigmaN/ft, std::abs(tau)/fs);
+    }
+
+    //- Failure mode of a pair broken with history st
+    failureMode modeOf(const pairState& st) const
     {
         const double D = std::sqrt(st.DI*st.DI + st.DII*st.DII);
         if (!(D > 0)) return failureMode::intact;

@@ -24,7 +24,7 @@ SourceFiles
 #ifndef fdem_elasticJoint_H
 #define fdem_elasticJoint_H
 
-#include "jointLaw.H"
+#include "jointKernel.H"
 #include "solidSettings.H"
 
 namespace fdem
@@ -32,7 +32,7 @@ namespace fdem
 
 class elasticJoint final
 :
-    public jointLaw
+    public jointLawKernel<elasticJoint>
 {
     //- Normal and tangential penalties [Pa]
     double kn_;
@@ -46,18 +46,27 @@ public:
     //- From settings (kn, kt)
     explicit elasticJoint(const jointSettings& s);
 
+    //- No history
+    struct pairState {};
+    static pairState stateOf(double*) { return {}; }
+    static double damageOf(const pairState&) { return 0; }
+    failureMode modeOf(const pairState&) const { return failureMode::intact; }
+
     std::string type() const override { return "elastic"; }
 
+    //- Traction t [Pa] on side A from the opening delta [m], normal n,
+    //  joint size h [m] (see jointLaw); returns the stored energy per
+    //  area [J/m^2]
     double traction
     (
         const double delta[3],
         const double n[3],
         double h,
         double,
-        jointPairState&,
+        pairState,
         double t[3],
         double& dissipated
-    ) const override
+    ) const
     {
         const double dn = delta[0]*n[0] + delta[1]*n[1] + delta[2]*n[2];
         const double an = kn_/h, at = kt_/h;
@@ -70,6 +79,26 @@ public:
         }
         dissipated = 0;
         return 0.5*(an*dn*dn + at*et);
+    }
+
+    double compressionEnergy(const double*, const double*, double) const
+    {
+        return 0;
+    }
+
+    void inSituOffset
+    (
+        const double t0[3],
+        const double n[3],
+        const double h,
+        double offset[3],
+        double& energy
+    ) const override
+    {
+        // A joint without shear stiffness carries an in-situ shear with
+        // the normal one's
+        const double invKn = 1/kn_, invKt = kt_ > 0 ? 1/kt_ : invKn;
+        penaltyInSituOffset(invKn, invKt, t0, n, h, offset, energy);
     }
 
     double maxPenalty() const override { return kn_ > kt_ ? kn_ : kt_; }

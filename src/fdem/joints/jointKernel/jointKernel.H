@@ -12,9 +12,10 @@ Description
          buffer (node b gets minus it);
       2. per node (parallel): gather the pair forces through the
          node -> pair CSR list, in fixed order.
-    Law is the concrete law type where known (devirtualised), else
-    jointLaw; one law per joint class (grain-based model: intra-grain and
-    inter-grain joints), per-pair history in jointPairState.
+    Run per joint class over its joints (a jointList) with the class's
+    concrete law (jointLawKernel<Law>: the law's traction inlined), the
+    per-pair history the law's own (Law::pairState, stateStride doubles a
+    pair in one flat array).
 
 \*---------------------------------------------------------------------------*/
 
@@ -27,6 +28,7 @@ Description
 #include "jointFrame.H"
 
 #include <cmath>
+#include <type_traits>
 
 namespace fdem
 {
@@ -34,9 +36,6 @@ namespace fdem
 //- Per-joint inputs and outputs of pass 1 (nullptr: absent)
 struct jointKernelData
 {
-    //- Class (index into the laws) of each joint; nullptr: all class 0
-    const unsigned char* jointClass = nullptr;
-
     //- Broken flags per joint: a broken joint transmits nothing
     const char* broken = nullptr;
 
@@ -48,8 +47,11 @@ struct jointKernelData
     //  bond's traction is then the effective one). nullptr: none
     const char* wet = nullptr;
 
-    //- Per-pair history (laws that can break); nullptr: none kept
-    jointPairState* state = nullptr;
+    //- Per-pair history, stateStride doubles a pair (pair p of joint j at
+    //  (j dim + p) stateStride), each law reading its own stateSize() of
+    //  them; nullptr: no law of the solid keeps any
+    double* state = nullptr;
+    int stateStride = 0;
 
     //- Output per joint: failure mode (1, 2, 3) if the joint broke in
     //  this evaluation, else left as it is (laws that can break)
@@ -58,13 +60,11 @@ struct jointKernelData
     //- In-situ stress carried by each joint (6 per joint: xx yy zz xy yz
     //  xz, the mean of its two elements' initial stress); nullptr: none.
     //  The joint then carries the traction t0 = S0 n at zero opening: its
-    //  law sees the opening plus the offset h (t0_n n/kn + t0_t/kt), and
+    //  law sees the opening plus its offset (jointLaw::inSituOffset), and
     //  the stored energy is counted from that pre-stressed state, so a
     //  body with initialStress and matching boundary loads starts in
-    //  equilibrium. invKn, invKt: 1/kn, 1/kt per joint class [1/Pa].
+    //  equilibrium.
     const double* jointS0 = nullptr;
-    double invKn[2] = {0, 0};
-    double invKt[2] = {0, 0};
 };
 
 
@@ -82,8 +82,9 @@ template<int Dim, class Law>
 inline std::array<double, 4> jointPairForces
 (
     const discretisation& d,
-    const Law* const* laws,
+    const Law& law,
     const jointKernelData& in,
+    const jointList& joints,
     const std::array<std::vector<double>, 3>& x,
     std::array<std::vector<double>, 3>& buf
 )
@@ -99,9 +100,10 @@ inline std::array<double, 4> jointPairForces
 
     return chunkedLoop<4>
     (
-        d.nJoints_,
-        [&](const int j, std::array<double, 4>& acc)
+        joints.n,
+        [&](const int i, std::array<double, 4>& acc)
         {
+            const int j = joints[i];
             if (in.broken && in.broken[j])
             {
                 for (int p = 0; p < Dim; ++p)
@@ -113,7 +115,6 @@ inline std::array<double, 4> jointPairForces
                 }
                 return;
             }
-            const Law& law = *laws[in.jointClass ? in.jointClass[j] : 0];
             double delta[Dim][3], n[3];
             jointFrame<Dim>(jn, j, xx, xy, xz, delta, n);
             double alphaP = 0;
@@ -138,33 +139,30 @@ inline std::array<double, 4> jointPairForces
                     S[3]*n[0] + S[1]*n[1] + S[4]*n[2],
                     S[5]*n[0] + S[4]*n[1] + S[2]*n[2]
                 };
-                const double t0n = t0[0]*n[0] + t0[1]*n[1] + t0[2]*n[2];
-                const int k = in.jointClass ? in.jointClass[j] : 0;
-                double e0 = t0n*t0n*in.invKn[k];
+                double off[3], e0;
+                law.inSituOffset(t0, n, h, off, e0);
                 for (int c = 0; c < Dim; ++c)
                 {
-                    const double tt = t0[c] - t0n*n[c];
-                    const double off =
-                        h*(t0n*n[c]*in.invKn[k] + tt*in.invKt[k]);
-                    for (int p = 0; p < Dim; ++p) delta[p][c] += off;
-                    e0 += tt*tt*in.invKt[k];
+                    for (int p = 0; p < Dim; ++p) delta[p][c] += off[c];
                 }
                 // Energy from the pre-stressed state: minus the stored
                 // energy at zero opening (elastic part), per pair
-                e -= Dim*0.5*h*e0;
+                e -= Dim*e0;
             }
             int brokenPair = -1;
-            jointPairState dummy;
             double eCompression = 0;
             for (int p = 0; p < Dim; ++p)
             {
                 const int s = j*Dim + p;
-                jointPairState& st = in.state ? in.state[s] : dummy;
+                auto&& st = Law::stateOf
+                (
+                    in.state ? in.state + size_t(s)*in.stateStride : nullptr
+                );
                 double t[3], dp;
                 e += law.traction(delta[p], n, h, alphaP, st, t, dp);
                 diss += dp;
                 eCompression += law.compressionEnergy(delta[p], n, h);
-                if (brokenPair < 0 && st.D >= 1) brokenPair = p;
+                if (brokenPair < 0 && Law::damageOf(st) >= 1) brokenPair = p;
                 bx[s] = w*t[0];
                 by[s] = w*t[1];
                 if constexpr (Dim == 3) bz[s] = w*t[2];
@@ -185,7 +183,14 @@ inline std::array<double, 4> jointPairForces
                 {
                     in.breaking[j] = static_cast<signed char>
                     (
-                        law.mode(in.state[j*Dim + brokenPair])
+                        law.modeOf
+                        (
+                            Law::stateOf
+                            (
+                                in.state + size_t(j*Dim + brokenPair)
+                               *in.stateStride
+                            )
+                        )
                     );
                 }
                 const double eC = w*std::min
@@ -232,6 +237,59 @@ inline void jointGather
         for (int c = 0; c < Dim; ++c) f[c][i] += s[c];
     }
 }
+
+//- Base of a concrete joint law Law (final, deriving from it): the
+//  jointLaw interface from Law's inline members, the kernel run with Law.
+//  Law provides: pairState (a struct of doubles, empty for no history),
+//  static pairState stateOf(double*) (a reference into the state array,
+//  or a value for an empty state), static damageOf(const pairState&),
+//  modeOf(const pairState&), traction(..., pairState&, ...),
+//  compressionEnergy(delta, n, h), inSituOffset(...)
+template<class Law>
+class jointLawKernel
+:
+    public jointLaw
+{
+    const Law& law() const { return static_cast<const Law&>(*this); }
+
+public:
+
+    int stateSize() const override
+    {
+        using S = typename Law::pairState;
+        static_assert
+        (
+            std::is_empty<S>::value || sizeof(S) % sizeof(double) == 0,
+            "a joint law's pair state is a struct of doubles"
+        );
+        return std::is_empty<S>::value ? 0 : int(sizeof(S)/sizeof(double));
+    }
+
+    double damage(const double* state) const override
+    {
+        return Law::damageOf(Law::stateOf(const_cast<double*>(state)));
+    }
+
+    failureMode mode(const double* state) const override
+    {
+        return law().modeOf(Law::stateOf(const_cast<double*>(state)));
+    }
+
+    std::array<double, 4> pairForces
+    (
+        const int dim,
+        const discretisation& d,
+        const jointKernelData& in,
+        const jointList& joints,
+        const std::array<std::vector<double>, 3>& x,
+        std::array<std::vector<double>, 3>& buf
+    ) const override
+    {
+        return dim == 2
+          ? jointPairForces<2>(d, law(), in, joints, x, buf)
+          : jointPairForces<3>(d, law(), in, joints, x, buf);
+    }
+};
 
 } // End namespace fdem
 

@@ -7,10 +7,18 @@ Class
 Description
     Run-time selectable traction-separation law of the joint elements,
     evaluated per matched node pair (nodal quadrature). One law object
-    holds the parameters of one joint class (grain-based model: one for
-    intra-grain, one for inter-grain joints); the per-pair history (damage)
-    lives in a jointPairState owned by the solid, touched by one thread
-    only.
+    holds the parameters of one joint class (grain-based model: one per
+    class, solidSettings::jointClasses); the per-pair history is the
+    law's own: stateSize() doubles per pair, kept by the solid in one
+    flat array and read only by the law (damage(), mode()), each pair
+    touched by one thread only. The law also owns what follows from its
+    stiffness: the in-situ opening of a pre-stressed joint
+    (inSituOffset()) and its strength envelope (strengthRatio()).
+
+    The forces of a class's joints are the law's (pairForces()): a law
+    derives from jointLawKernel<Law> (jointKernel.H), which runs the joint
+    kernel with the concrete law, so the traction is inlined in the loop
+    and nothing is chosen by type at run time.
 
     Selection: jointLaw::New(type, coeffs); an unknown type throws
     fdem::error listing the registered ones ("elastic", "cohesive"). A
@@ -39,35 +47,28 @@ SourceFiles
 #include "modelCoeffs.H"
 #include "modelRegistry.H"
 
+#include <array>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace fdem
 {
 
-//- History of one matched node pair (damage variables, irreversible)
-struct jointPairState
+class discretisation;
+struct jointKernelData;
+
+//- A joint class's joints: joint index[i] for i < n (index nullptr: the
+//  joints 0 .. n-1)
+struct jointList
 {
-    //- Largest combined damage D = sqrt(D_I^2 + D_II^2) reached [-];
-    //  D >= 1: the pair (and so its joint) is broken
-    double D = 0;
+    const int* index = nullptr;
+    int n = 0;
 
-    //- Opening and slip parts D_I, D_II at the state where D was reached
-    double DI = 0;
-    double DII = 0;
-
-    //- Plastic (frictional) slip vector [m], in the joint's plane, the
-    //  accumulated plastic slip [m] and the joint's normal when sp was
-    //  last updated (laws with elastoplastic shear: sp turns with it)
-    double sp[3] = {0, 0, 0};
-    double kappa = 0;
-    double nSp[3] = {0, 0, 0};
-
-    //- Length of the elastic slip at the last evaluation [m] (for the
-    //  plastic work over a step)
-    double seLast = 0;
+    int operator[](const int i) const { return index ? index[i] : i; }
 };
 
 
@@ -99,47 +100,60 @@ public:
     //- Name of the law
     virtual std::string type() const = 0;
 
-    //- Traction t [Pa] on side A of a pair from the opening
-    //  delta = x_b - x_a [m], the current unit normal n (A to B), the joint
-    //  size h [m] and the pore-pressure shift alphaP = alpha p [Pa] (mean
-    //  of the two elements; effective normal stress = sigma_n + alphaP,
-    //  tension positive). Updates the pair history st; returns the stored
-    //  energy per area [J/m^2] and sets dissipated [J/m^2] to the energy
-    //  dissipated by damage growth in this evaluation.
-    virtual double traction
+    //- History doubles per node pair (0: the law keeps none)
+    virtual int stateSize() const = 0;
+
+    //- Combined damage D of a pair's history [-] (D >= 1: broken; 0 for a
+    //  law without history)
+    virtual double damage(const double* state) const = 0;
+
+    //- Failure mode of a pair with history state
+    virtual failureMode mode(const double* state) const = 0;
+
+    //- Pair forces of the joints of this law's class into buf (see
+    //  jointPairForces); returns the joints' elastic energy, the energy
+    //  dissipated by damage, the number of joints breaking now and the
+    //  compression energy they held
+    virtual std::array<double, 4> pairForces
     (
-        const double delta[3],
+        int dim,
+        const discretisation& d,
+        const jointKernelData& in,
+        const jointList& joints,
+        const std::array<std::vector<double>, 3>& x,
+        std::array<std::vector<double>, 3>& buf
+    ) const = 0;
+
+    //- In-situ opening: the offset [m] of a pair's opening with which a
+    //  joint of size h [m] carries the traction t0 [Pa] at zero opening
+    //  (normal n), and its stored energy per area there [J/m^2]
+    virtual void inSituOffset
+    (
+        const double t0[3],
         const double n[3],
         double h,
-        double alphaP,
-        jointPairState& st,
-        double t[3],
-        double& dissipated
+        double offset[3],
+        double& energy
     ) const = 0;
 
     //- Largest penalty [Pa], for the stable time step
     virtual double maxPenalty() const = 0;
 
-    //- Stored energy per area [J/m^2] of the pair's compression (opening
-    //  delta.n < 0): released, not as fracture, when the joint breaks
-    //  closed (laws that can break)
-    virtual double compressionEnergy
+    //- Strength envelope of the intact joint: the ratio (>= 1: beyond the
+    //  strength) of the traction sigma_n (tension positive), |tau| [Pa] on
+    //  a plane to the strength there, with the tensile strength ft and the
+    //  shear strength fs at sigma_n [Pa] it used. A law that cannot break
+    //  returns 0
+    virtual double strengthRatio
     (
-        const double delta[3],
-        const double n[3],
-        double h
+        double sigmaN,
+        double tau,
+        double& ft,
+        double& fs
     ) const
     {
+        ft = fs = HUGE_VAL;
         return 0;
-    }
-
-    //- Whether the law can break a joint (has history)
-    virtual bool canBreak() const { return false; }
-
-    //- Failure mode of a pair broken with history st
-    virtual failureMode mode(const jointPairState&) const
-    {
-        return failureMode::intact;
     }
 
     //- Check the law for a joint of size h [m]; throws fdem::error when
@@ -147,6 +161,32 @@ public:
     //  the elastic energy at the peak)
     virtual void checkJointSize(double h) const {}
 };
+
+//- In-situ opening of a penalty joint (normal and tangential compliances
+//  invKn = 1/k_n, invKt = 1/k_t [1/Pa]): the offset h (t0_n n/k_n +
+//  t0_t/k_t) and its stored energy per area h (t0_n^2/k_n + |t0_t|^2/k_t)/2
+//  (see jointLaw::inSituOffset)
+inline void penaltyInSituOffset
+(
+    const double invKn,
+    const double invKt,
+    const double t0[3],
+    const double n[3],
+    const double h,
+    double offset[3],
+    double& energy
+)
+{
+    const double t0n = t0[0]*n[0] + t0[1]*n[1] + t0[2]*n[2];
+    double e0 = t0n*t0n*invKn;
+    for (int c = 0; c < 3; ++c)
+    {
+        const double tt = t0[c] - t0n*n[c];
+        offset[c] = h*(t0n*n[c]*invKn + tt*invKt);
+        e0 += tt*tt*invKt;
+    }
+    energy = 0.5*h*e0;
+}
 
 } // End namespace fdem
 

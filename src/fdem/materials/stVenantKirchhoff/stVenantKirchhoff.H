@@ -5,104 +5,60 @@ Class
     fdem::stVenantKirchhoff
 
 Description
-    St Venant-Kirchhoff hyperelasticity with a pre-stress and viscous
-    damping: the constants of one material, as the element kernel uses
-    them.
+    St Venant-Kirchhoff hyperelasticity, selected as "stVenantKirchhoff"
+    (the default, Munjiza's and Y-Geo's):
 
-        S = lambda tr(E) I + 2 G E + S0        (second Piola-Kirchhoff)
-        W = lambda/2 tr(E)^2 + G E:E + S0:E     (per reference volume)
-        sigma_visc = mu sym(L),  L = Fdot F^-1  (Cauchy)
+        S = lambda tr(E) I + 2 G E               (second Piola-Kirchhoff)
+        W = lambda/2 tr(E)^2 + G E:E              (per reference volume)
 
     E = (F^T F - I)/2 is rotation invariant, so rigid rotations give no
     stress, and at small strain S -> the linear elastic stress (plane strain
-    in 2D: E_zz = 0, S_zz = lambda tr(E) + S0_zz). The in-situ stress S0
-    is a constant PK2 pre-stress: it rotates with the body and keeps the
-    law conservative.
+    in 2D: E_zz = 0, S_zz = lambda tr(E)). Under strong compression it
+    softens (the stress turns back beyond a stretch of 1/sqrt(3) in
+    uniaxial strain) and an element can be pushed through itself:
+    neoHookean does not.
 
-    Pore pressure (src/fdem/poro, per material): the constants poro
-    (alpha, B K_u, p0) of the selected poroModel; the element kernel adds
-    the undrained pore term -alpha (p - p0) I, p = p0 - B K_u ln J, to the
-    stress, and the P-wave modulus (stable step) becomes the undrained one,
-    lambda + 2G + alpha B K_u = K_u + 4G/3.
+    Coefficients: none (the material's E, nu).
+
+SourceFiles
+    stVenantKirchhoff.C
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef fdem_stVenantKirchhoff_H
 #define fdem_stVenantKirchhoff_H
 
-#include "solidSettings.H"
-#include "poroModel.H"
-#include "error.H"
-
-#include <array>
-#include <cmath>
-#include <string>
+#include "elementKernel.H"
 
 namespace fdem
 {
 
-struct stVenantKirchhoff
+class stVenantKirchhoff final
+:
+    public elementMaterialKernel<stVenantKirchhoff>
 {
-    //- Lame constants [Pa]
-    double lambda = 0;
-    double G = 0;
+public:
 
-    //- Viscous damping coefficient [Pa s]
-    double mu = 0;
+    std::string type() const override { return "stVenantKirchhoff"; }
 
-    //- Mass damping [1/s]
-    double alpha = 0;
-
-    //- Density [kg/m^3]
-    double rho = 0;
-
-    //- Pre-stress xx yy zz xy yz xz [Pa]
-    std::array<double, 6> S0{{0, 0, 0, 0, 0, 0}};
-
-    //- Pore-pressure constants (inactive: none)
-    poroConstants poro;
-
-    //- P-wave modulus [Pa]: lambda + 2G, plus alpha B K_u undrained
-    double pWaveModulus() const { return lambda + 2*G + poro.alpha*poro.BKu; }
-
-    //- From settings; throws fdem::error naming the material and entry
-    static stVenantKirchhoff from
+    //- PK2 stress S (in-plane), energy W per reference volume and the
+    //  out-of-plane S_zz (2D) from F and E = (F^T F - I)/2
+    template<int Dim>
+    void stress
     (
-        const materialSettings& m,
-        const poreFluidSettings& fluid,
-        const std::string& name
-    )
+        const Eigen::Matrix<double, Dim, Dim>&,
+        const Eigen::Matrix<double, Dim, Dim>& E,
+        const materialConstants& m,
+        Eigen::Matrix<double, Dim, Dim>& S,
+        double& W,
+        double& Szz
+    ) const
     {
-        auto check = [&](const char* entry, double v, bool ok, const char* allowed)
-        {
-            if (!ok || !std::isfinite(v))
-            {
-                throw error(msg("material '", name, "' entry '", entry,
-                    "' = ", v, ": allowed ", allowed));
-            }
-        };
-        check("E", m.E, m.E > 0, "> 0");
-        check("nu", m.nu, m.nu > -1 && m.nu < 0.5, "-1 < nu < 0.5");
-        check("rho", m.rho, m.rho > 0, "> 0");
-        check("damping", m.damping, m.damping >= 0, ">= 0");
-        check("massDamping", m.massDamping, m.massDamping >= 0, ">= 0");
-        for (double s : m.initialStress)
-        {
-            check("initialStress", s, true, "finite values");
-        }
-        stVenantKirchhoff c;
-        c.lambda = m.E*m.nu/((1 + m.nu)*(1 - 2*m.nu));
-        c.G = m.E/(2*(1 + m.nu));
-        c.mu = m.damping;
-        c.alpha = m.massDamping;
-        c.rho = m.rho;
-        c.S0 = m.initialStress;
-        c.poro =
-            poroModel::New(m.poroModel, m.poroCoeffs)->constants
-            (
-                m.E, m.nu, fluid, name
-            );
-        return c;
+        using mat = Eigen::Matrix<double, Dim, Dim>;
+        const double trE = E.trace();
+        S = (m.lambda*trE)*mat::Identity() + (2*m.G)*E;
+        W = 0.5*m.lambda*trE*trE + m.G*E.squaredNorm();
+        Szz = m.lambda*trE;
     }
 };
 
