@@ -151,216 +151,14 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
         }
     }
 
-    // Joint laws per class: 0 the default 'joints', then the classes
-    // (grain-based model), each joint the first class that selects it
-    {
-        using sel = jointClassSettings::selection;
-        const int nClasses = 1 + int(settings.jointClasses.size());
-        if (nClasses > 255)
-        {
-            throw error(msg("jointClasses: ", nClasses - 1, " classes: "
-                "allowed at most 254"));
-        }
-        for (const jointClassSettings& c : settings.jointClasses)
-        {
-            const size_t nPhases =
-                c.select == sel::between ? 2 : c.select == sel::within;
-            if (c.phases.size() != nPhases)
-            {
-                throw error(msg("joint class '", c.name, "': ",
-                    c.phases.size(), " phases given: allowed ", nPhases));
-            }
-            for (const std::string& ph : c.phases)
-            {
-                if
-                (
-                    std::find(materialPhase.begin(), materialPhase.end(), ph)
-                 == materialPhase.end()
-                )
-                {
-                    // The phases there (the first ten: without 'phase'
-                    // entries every grain is one)
-                    const std::set<std::string> phases
-                    (
-                        materialPhase.begin(), materialPhase.end()
-                    );
-                    std::string have;
-                    int listed = 0;
-                    for (const std::string& q : phases)
-                    {
-                        if (listed++ == 10)
-                        {
-                            have += " ...";
-                            break;
-                        }
-                        have += (have.empty() ? "" : " ") + q;
-                    }
-                    throw error(msg("joint class '", c.name, "': phase '",
-                        ph, "' is no material's: the materials' phases are (",
-                        have, ") (entry 'phase', default the cell group's "
-                        "name)"));
-                }
-            }
-        }
-        // Class of each joint, the joints of each class and the largest
-        // joint size per class
-        const int nv = dim_ + 1;
-        const auto selects = [&]
-        (
-            const jointClassSettings& c,
-            const bool inter,
-            const std::string& pA,
-            const std::string& pB
-        )
-        {
-            switch (c.select)
-            {
-                case sel::intraGrain: return !inter;
-                case sel::interGrain: return inter;
-                case sel::within: return !inter && pA == c.phases[0];
-                case sel::between:
-                    return inter
-                     && (
-                            (pA == c.phases[0] && pB == c.phases[1])
-                         || (pA == c.phases[1] && pB == c.phases[0])
-                        );
-            }
-            return false;
-        };
-        jointClass_.assign(d.nJoints_, 0);
-        jointInterGrain_.assign(d.nJoints_, 0);
-        std::vector<double> hMax(nClasses, 0.0);
-        std::vector<int> nOfClass(nClasses, 0);
-        for (int j = 0; j < d.nJoints_; ++j)
-        {
-            const int eA = d.jointNodes_[size_t(j)*2*dim_]/nv;
-            const int eB = d.jointNodes_[size_t(j)*2*dim_ + 1]/nv;
-            const bool inter = d.elementGroup_[eA] != d.elementGroup_[eB];
-            const std::string& pA = materialPhase[elementMaterial_[eA]];
-            const std::string& pB = materialPhase[elementMaterial_[eB]];
-            int k = 0;
-            for (size_t c = 0; c < settings.jointClasses.size(); ++c)
-            {
-                if (selects(settings.jointClasses[c], inter, pA, pB))
-                {
-                    k = int(c) + 1;
-                    break;
-                }
-            }
-            jointClass_[j] = static_cast<unsigned char>(k);
-            jointInterGrain_[j] = inter;
-            hMax[k] = std::max(hMax[k], d.jointSize_[j]);
-            ++nOfClass[k];
-        }
-        if
-        (
-            d.nJoints_ > 0 || settings.joints.kn != 0
-         || !settings.jointClasses.empty()
-        )
-        {
-            for (int k = 0; k < nClasses; ++k)
-            {
-                const bool own = k > 0;
-                jointClassNames_.push_back
-                (
-                    own ? settings.jointClasses[k - 1].name : "joints"
-                );
-                classKc_.push_back
-                (
-                    own ? settings.jointClasses[k - 1].joints.kc
-                        : settings.joints.kc
-                );
-                if (!own && nOfClass[0] == 0 && settings.joints.kn == 0)
-                {
-                    // Not given, and the classes take every joint
-                    jointLaws_.push_back(nullptr);
-                    continue;
-                }
-                const jointSettings& js =
-                    own ? settings.jointClasses[k - 1].joints : settings.joints;
-                modelCoeffs c = js.coeffs;
-                if (!c.found("kn")) c.set("kn", js.kn);
-                if (!c.found("kt")) c.set("kt", js.kt);
-                try
-                {
-                    jointLaws_.push_back(jointLaw::New(js.model, c));
-                }
-                catch (const error& err)
-                {
-                    if (!own) throw;
-                    throw error(msg("joint class '", jointClassNames_[k], "': ",
-                        std::string(err.what()).substr(6)));
-                }
-            }
-        }
-
-        classJoints_.assign(nClasses, {});
-        if
-        (
-            std::count(nOfClass.begin(), nOfClass.end(), 0)
-          < int(nOfClass.size()) - 1
-        )
-        {
-            for (size_t k = 0; k < nOfClass.size(); ++k)
-            {
-                classJoints_[k].reserve(nOfClass[k]);
-            }
-            for (int j = 0; j < d.nJoints_; ++j)
-            {
-                classJoints_[jointClass_[j]].push_back(j);
-            }
-        }
-        for (size_t k = 0; k < jointLaws_.size(); ++k)
-        {
-            if (!jointLaws_[k]) continue;
-            if (hMax[k] > 0) jointLaws_[k]->checkJointSize(hMax[k]);
-            if (nOfClass[k] > 0)
-            {
-                jointStateStride_ =
-                    std::max(jointStateStride_, jointLaws_[k]->stateSize());
-            }
-        }
-        if (jointStateStride_ > 0 && d.nJoints_ > 0)
-        {
-            jointState_.assign
-            (
-                size_t(d.nJoints_)*dim_*jointStateStride_, 0.0
-            );
-        }
-        jointBreaking_.assign(d.nJoints_, -1);
-        jointMode_.assign(d.nJoints_, -1);
-        jointBreakTime_.assign(d.nJoints_, -1.0);
-    }
-
-    // In-situ stress carried by the joints, so that initialStress with
-    // matching boundary loads is an equilibrium state
-    {
-        bool any = false;
-        for (const materialConstants& m : materials_)
-        {
-            for (const double s : m.S0) any = any || s != 0;
-        }
-        const int nv = dim_ + 1;
-        if (any && d.nJoints_ > 0)
-        {
-            jointS0_.assign(size_t(d.nJoints_)*6, 0.0);
-            for (int j = 0; j < d.nJoints_; ++j)
-            {
-                const int eA = d.jointNodes_[size_t(j)*2*dim_]/nv;
-                const int eB = d.jointNodes_[size_t(j)*2*dim_ + 1]/nv;
-                const auto& sA = materials_[elementMaterial_[eA]].S0;
-                const auto& sB = materials_[elementMaterial_[eB]].S0;
-                for (int c = 0; c < 6; ++c)
-                {
-                    jointS0_[size_t(j)*6 + c] = 0.5*(sA[c] + sB[c]);
-                }
-            }
-        }
-    }
-
-    // An in-situ stress the joints cannot carry: an intact rock holding it
-    // does not exist (its joints would break at the first step)
-    checkInitialStress();
+    // Joints: classes, laws, history, in-situ stress (an in-situ stress
+    // the joints cannot carry refused: an intact rock holding it does not
+    // exist)
+    joints_.reset
+    (
+        new jointSet(d, settings, materialPhase, materials_, elementMaterial_)
+    );
+    joints_->checkInSituStress(materials_, materialNames_);
 
     // Pore pressure
     for (const materialConstants& m : materials_)
@@ -396,7 +194,6 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
     }
 
     // Joints all intact; contact only if a model is selected
-    jointBroken_.assign(d.nJoints_, 0);
     if (settings.contactModel != "none")
     {
         contact_.reset
@@ -514,49 +311,7 @@ void fdem::solid::transferState(Archive& ar)
     ar(fractureStep_);
     ar(dtCriticalContact_);
     ar.section("joints");
-    ar(jointState_);
-    ar(jointBreaking_);
-    ar(jointMode_);
-    ar(jointBreakTime_);
-    // The crack records field by field (a struct's padding bytes are
-    // indeterminate: the file would not be the same to the bit)
-    {
-        const size_t n = cracks_.size();
-        std::vector<int> joint(n);
-        std::vector<signed char> mode(n);
-        std::vector<double> time(n);
-        std::vector<std::array<double, 3>> position(n);
-        std::vector<char> interGrain(n);
-        for (size_t i = 0; i < n; ++i)
-        {
-            const crack& c = cracks_[i];
-            joint[i] = c.joint;
-            mode[i] = c.mode;
-            time[i] = c.time;
-            position[i] = c.position;
-            interGrain[i] = c.interGrain;
-        }
-        ar(joint);
-        ar(mode);
-        ar(time);
-        ar(position);
-        ar(interGrain);
-        cracks_.resize(joint.size());
-        for (size_t i = 0; i < cracks_.size(); ++i)
-        {
-            crack& c = cracks_[i];
-            c.joint = joint[i];
-            c.mode = mode[i];
-            c.time = time[i];
-            c.position = position[i];
-            c.interGrain = interGrain[i];
-            c.jointClass = c.joint >= 0 && c.joint < int(jointClass_.size())
-              ? jointClass_[c.joint] : 0;
-        }
-    }
-    ar(nMode_);
-    ar(jointBroken_);
-    ar(jointStateChanged_);
+    joints_->transferState(ar);
     ar(elementAlphaP_);
     // The reactions of the boundary conditions (the same list both ways)
     std::vector<std::array<double, 3>> bcForce;
@@ -660,13 +415,7 @@ void fdem::solid::estimateCriticalStep()
     // estimate is 0.7-0.85 of it.
     const discretisation& d = *disc_;
     double kj = 0;
-    if (d.nJoints_ > 0)
-    {
-        for (const auto& l : jointLaws_)
-        {
-            if (l) kj = std::max(kj, l->maxPenalty());
-        }
-    }
+    if (d.nJoints_ > 0) kj = joints_->maxPenalty();
     // The water trapped in a crack stiffens it by K_f h/w_res (as a joint
     // penalty, h the joint's size): per element, its largest joint
     std::vector<double> kWater;
@@ -868,118 +617,23 @@ std::array<double, 3> fdem::solid::computeForces()
     if (d.nJoints_ > 0)
     {
         jointKernelData in;
-        in.broken = jointBroken_.data();
         in.elementAlphaP = poroActive_ ? elementAlphaP_.data() : nullptr;
         if (flow_ && flow_->crackFlow()) in.wet = flow_->jointWet().data();
-        if (!jointS0_.empty()) in.jointS0 = jointS0_.data();
-        if (!jointState_.empty())
-        {
-            in.state = jointState_.data();
-            in.stateStride = jointStateStride_;
-            in.breaking = jointBreaking_.data();
-        }
-
-        // Each class's joints with its own law
-        std::array<double, 4> r{{0, 0, 0, 0}};
-        for (size_t k = 0; k < jointLaws_.size(); ++k)
-        {
-            jointList joints;
-            if (!classJoints_[k].empty())
-            {
-                joints.index = classJoints_[k].data();
-                joints.n = int(classJoints_[k].size());
-            }
-            else if (jointClass_[0] == k)
-            {
-                // One class has them all
-                joints.n = d.nJoints_;
-            }
-            else
-            {
-                continue;
-            }
-            const std::array<double, 4> rk =
-                jointLaws_[k]->pairForces(Dim, d, in, joints, x_, jointForce_);
-            for (int i = 0; i < 4; ++i) r[i] += rk[i];
-        }
+        const std::array<double, 4> r =
+            joints_->forces<Dim>(d, in, x_, jointForce_);
         Wj = r[0];
         fractureStep_ = r[1];
         releasedStep_ = r[3];
-        if (r[2] > 0) recordBreaking<Dim>();
+        if (r[2] > 0 && joints_->recordBreaking<Dim>(d, x_, time_))
+        {
+            fragmentsStale_ = true;
+        }
         jointGather<Dim>(d, jointForce_, f_);
     }
     times_.joints +=
         std::chrono::duration<double>(clock::now() - tJoints).count();
 
     return {{es[0], es[1], Wj}};
-}
-
-
-void fdem::solid::checkInitialStress() const
-{
-    for (size_t k = 0; k < materials_.size(); ++k)
-    {
-        const materialConstants& m = materials_[k];
-        bool any = false;
-        for (const double s : m.S0) any = any || s != 0;
-        if (!any) continue;
-
-        // Principal stresses of the effective in-situ stress (pores at p0),
-        // in the plane in 2D (the joints' planes contain z)
-        const double p = m.poro.active() ? m.poro.alpha*m.poro.p0 : 0.0;
-        Eigen::Matrix3d S;
-        S << m.S0[0] + p, m.S0[3], m.S0[5],
-             m.S0[3], m.S0[1] + p, m.S0[4],
-             m.S0[5], m.S0[4], m.S0[2] + p;
-        double s1, s3;
-        if (dim_ == 2)
-        {
-            const double c = 0.5*(S(0, 0) + S(1, 1));
-            const double r = std::hypot(0.5*(S(0, 0) - S(1, 1)), S(0, 1));
-            s1 = c + r;
-            s3 = c - r;
-        }
-        else
-        {
-            const Eigen::Vector3d e =
-                Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(S).eigenvalues();
-            s1 = e(2);
-            s3 = e(0);
-        }
-
-        const std::string& name = materialNames_[k];
-        for (size_t k = 0; k < jointLaws_.size(); ++k)
-        {
-            if (!jointLaws_[k]) continue;
-            const jointLaw& law = *jointLaws_[k];
-            // Every plane through the principal directions of s1 and s3
-            const double C = 0.5*(s1 + s3), R = 0.5*(s1 - s3);
-            double worst = -HUGE_VAL, sn = 0, tau = 0, ft = 0, fs = 0;
-            for (int i = 0; i <= 180; ++i)
-            {
-                const double th = M_PI*i/180;
-                const double n = C + R*std::cos(2*th);
-                const double t = std::abs(R*std::sin(2*th));
-                double fti, fsi;
-                const double f = law.strengthRatio(n, t, fti, fsi);
-                if (f > worst)
-                {
-                    worst = f; sn = n; tau = t; ft = fti; fs = fsi;
-                }
-            }
-            if (worst >= 1)
-            {
-                throw error(msg("material '", name, "': entry 'initialStress'"
-                    " (effective, pores at p0) has principal stresses ", s1,
-                    ", ", s3, " Pa, beyond the joints' strength (class '",
-                    jointClassNames_[k], "'): on the worst plane sigma_n = ",
-                    sn, " Pa, tau = ", tau, " Pa against ft = ", ft,
-                    " Pa, c + max(0, -sigma_n) tan(phi) = ", fs, " Pa (",
-                    worst, " of it); allowed: an in-situ stress inside the "
-                    "envelope (an intact rock cannot carry more)"));
-            }
-        }
-    }
 }
 
 
@@ -1206,8 +860,8 @@ void fdem::solid::stepDim(const double dt)
     std::array<double, 2> wc{{0, 0}};
     if (contact_)
     {
-        if (jointStateChanged_) contact_->updateTopology(jointBroken_);
-        jointStateChanged_ = false;
+        if (joints_->changed()) contact_->updateTopology(joints_->broken());
+        joints_->clearChanged();
         wc = contact_->addForces(x_, v_, mass_, dt, f_);
         times_.contact +=
             std::chrono::duration<double>(clock::now() - tContact).count();
@@ -1428,7 +1082,7 @@ void fdem::solid::stepDim(const double dt)
     if (flow_)
     {
         const auto tFlow = clock::now();
-        flow_->step(x_, dt, [this]() { return jointDamages(); });
+        flow_->step(x_, dt, [this]() { return joints_->damages(); });
         times_.water +=
             std::chrono::duration<double>(clock::now() - tFlow).count();
     }
@@ -1544,105 +1198,6 @@ std::array<int, 6> fdem::solid::jointNodes(int j) const
     return p;
 }
 
-template<int Dim>
-void fdem::solid::recordBreaking()
-{
-    // Serial, in joint order: deterministic for any thread count
-    const discretisation& d = *disc_;
-    for (int j = 0; j < d.nJoints_; ++j)
-    {
-        const signed char m = jointBreaking_[j];
-        if (m < 0) continue;
-        jointBreaking_[j] = -1;
-        crack c;
-        c.joint = j;
-        c.mode = m;
-        c.time = time_;
-        c.interGrain = jointInterGrain_[j];
-        c.jointClass = jointClass_[j];
-        for (int q = 0; q < 2*Dim; ++q)
-        {
-            const int n = d.jointNodes_[size_t(j)*2*Dim + q];
-            for (int k = 0; k < Dim; ++k) c.position[k] += x_[k][n]/(2*Dim);
-        }
-        jointMode_[j] = m;
-        jointBreakTime_[j] = time_;
-        if (m >= 1 && m <= 3) ++nMode_[m - 1];
-        cracks_.push_back(c);
-        setJointBroken(j);
-    }
-}
-
-
-int fdem::solid::nInterGrainJoints() const
-{
-    int n = 0;
-    for (const char c : jointInterGrain_) n += c;
-    return n;
-}
-
-
-double fdem::solid::jointClassContactPenalty(const int cls) const
-{
-    if (cls < 0 || cls >= int(classKc_.size()))
-    {
-        throw error(msg("jointClassContactPenalty: class ", cls,
-            ": allowed 0 to ", int(classKc_.size()) - 1));
-    }
-    return classKc_[cls];
-}
-
-
-fdem::jointStatus fdem::solid::jointState(const int j) const
-{
-    if (jointBroken_[j]) return jointStatus::broken;
-    return jointDamage(j) > 0 ? jointStatus::damaged : jointStatus::intact;
-}
-
-
-std::array<int, 3> fdem::solid::nDamagedByMode() const
-{
-    std::array<int, 3> n{{0, 0, 0}};
-    if (jointState_.empty()) return n;
-    for (int j = 0; j < disc_->nJoints_; ++j)
-    {
-        if (jointBroken_[j]) continue;
-        const jointLaw& law = *jointLaws_[jointClass_[j]];
-        const double* worst = nullptr;
-        double Dworst = 0;
-        for (int p = 0; p < dim_; ++p)
-        {
-            const double D = law.damage(pairState(j, p));
-            if (D > Dworst)
-            {
-                Dworst = D;
-                worst = pairState(j, p);
-            }
-        }
-        if (!worst) continue;
-        const int m = int(law.mode(worst));
-        if (m >= 1 && m <= 3) ++n[m - 1];
-    }
-    return n;
-}
-
-
-double fdem::solid::jointDamage(const int j) const
-{
-    if (jointBroken_[j]) return 1;
-    double D = 0;
-    if (!jointState_.empty())
-    {
-        const jointLaw& law = *jointLaws_[jointClass_[j]];
-        for (int p = 0; p < dim_; ++p)
-        {
-            D = std::max(D, law.damage(pairState(j, p)));
-        }
-    }
-    return std::min(D, 1.0);
-}
-
-
 void fdem::solid::elementPorePressure(std::vector<double>& p) const
 {
     const discretisation& d = *disc_;
@@ -1689,14 +1244,6 @@ void fdem::solid::elementPorePressure(std::vector<double>& p) const
 }
 
 
-std::vector<double> fdem::solid::jointDamages() const
-{
-    std::vector<double> D(disc_->nJoints_, 0.0);
-    for (int j = 0; j < disc_->nJoints_; ++j) D[j] = jointDamage(j);
-    return D;
-}
-
-
 void fdem::solid::clearWetted()
 {
     if (flow_) flow_->clearWetted();
@@ -1717,17 +1264,7 @@ bool fdem::solid::crackFlowLoads(const int j) const
 
 void fdem::solid::setJointBroken(const int j, const bool broken)
 {
-    if (j < 0 || j >= disc_->nJoints_)
-    {
-        throw error(msg("setJointBroken: joint ", j, ": allowed 0..",
-            disc_->nJoints_ - 1));
-    }
-    if (bool(jointBroken_[j]) != broken)
-    {
-        jointBroken_[j] = broken;
-        jointStateChanged_ = true;
-        fragmentsStale_ = true;
-    }
+    if (joints_->setBroken(j, broken)) fragmentsStale_ = true;
 }
 
 
@@ -1760,7 +1297,10 @@ fdem::fragmentInfo fdem::solid::fragments() const
         if (c.set.type != bcType::fixed) continue;
         for (const int n : c.nodes) anchored[n/(dim_ + 1)] = 1;
     }
-    return fragmentFinder(*disc_).find(jointBroken_, disc_->V0_, anchored);
+    return fragmentFinder(*disc_).find
+    (
+        joints_->broken(), disc_->V0_, anchored
+    );
 }
 
 

@@ -56,7 +56,7 @@ SourceFiles
 #include "fragmentFinder.H"
 #include "rigidFragments.H"
 #include "leftFragments.H"
-#include "jointLaw.H"
+#include "jointSet.H"
 
 #include <array>
 #include <cmath>
@@ -154,33 +154,6 @@ struct groupLoad
     //  pressure groups, zero for monitor groups
     std::array<double, 3> force{{0, 0, 0}};
 };
-
-
-//- A broken joint (VTK "cracks" dataset, cracks.dat)
-struct crack
-{
-    //- Joint index
-    int joint = -1;
-
-    //- Failure mode: 1 tensile, 2 shear, 3 mixed (fdem::failureMode)
-    signed char mode = -1;
-
-    //- Time of breaking [s]
-    double time = 0;
-
-    //- Facet centroid at breaking (current positions) [m]
-    std::array<double, 3> position{{0, 0, 0}};
-
-    //- Inter-grain joint (its elements in different cell groups)
-    bool interGrain = false;
-
-    //- Its joint class (solid::jointClassNames)
-    int jointClass = 0;
-};
-
-
-//- State of a joint
-enum class jointStatus { intact, damaged, broken };
 
 
 //- Element stresses (Cauchy, elastic part incl. in-situ stress)
@@ -392,12 +365,19 @@ public:
         //  (jointNodes(j)[2p], jointNodes(j)[2p+1]), dim pairs
         std::array<int, 6> jointNodes(int j) const;
 
-        //- Joint state: jointBroken()[j] != 0 once joint j is broken (all
-        //  intact at construction). The fracture law marks joints with
+        //- The joints: classes, laws, damage, what broke (fdem::jointSet:
+        //  joints().cracks(), jointDamage(j), nTensile(), ...)
+        const jointSet& joints() const { return *joints_; }
+
+        //- Joint state: joints().broken()[j] != 0 once joint j is broken
+        //  (all intact at construction). The fracture law marks joints with
         //  setJointBroken(); contact and fragments follow at the next step
         //  (a broken joint's faces become contact surfaces). The joint
         //  law itself must stop carrying tension on a broken joint.
-        const std::vector<char>& jointBroken() const { return jointBroken_; }
+        const std::vector<char>& jointBroken() const
+        {
+            return joints_->broken();
+        }
         void setJointBroken(int j, bool broken = true);
 
 
@@ -442,61 +422,6 @@ public:
         int nLeftFragments() const { return left_.nLeft(); }
 
 
-    // Fracture (cohesive joint law) and grain-based model
-
-        //- Class of each joint (index into jointClassNames(): 0 the
-        //  default 'joints', then solidSettings::jointClasses in order)
-        const std::vector<unsigned char>& jointClass() const
-        {
-            return jointClass_;
-        }
-
-        //- Names of the joint classes
-        const std::vector<std::string>& jointClassNames() const
-        {
-            return jointClassNames_;
-        }
-
-        //- Number of inter-grain joints (elements in two cell groups)
-        int nInterGrainJoints() const;
-
-        //- Contact penalty k_c [Pa] given for a joint class (< 0: not
-        //  given), for the contact
-        double jointClassContactPenalty(int cls) const;
-
-        //- State of joint j: intact (D = 0), damaged (0 < D < 1), broken
-        jointStatus jointState(int j) const;
-
-        //- Damage of joint j: largest D of its pairs, 1 when broken
-        double jointDamage(int j) const;
-
-        //- Failure mode per joint: -1 intact (not broken by the law),
-        //  1 tensile, 2 shear, 3 mixed
-        const std::vector<signed char>& jointFailureMode() const
-        {
-            return jointMode_;
-        }
-
-        //- Time of breaking per joint [s] (-1: not broken by the law)
-        const std::vector<double>& jointBreakTime() const
-        {
-            return jointBreakTime_;
-        }
-
-        //- Joints broken by the law, in order of breaking
-        const std::vector<crack>& cracks() const { return cracks_; }
-
-        //- Counts of broken joints by failure mode (cracks.dat)
-        int nTensile() const { return nMode_[0]; }
-        int nShear() const { return nMode_[1]; }
-        int nMixed() const { return nMode_[2]; }
-
-        //- Counts of damaged joints (past the peak strength, softening,
-        //  not broken) by the mode of their most damaged pair (tensile,
-        //  shear, mixed, by the law's modeThreshold): where the rock has
-        //  reached its strength without a crack opening yet. A loop over
-        //  the joints: for the write times, not every step
-        std::array<int, 3> nDamagedByMode() const;
 
 
     // Pore pressure and pore-water flow
@@ -550,43 +475,8 @@ private:
         //- Owned-node discretisation (elements, joints, boundary facets)
         std::unique_ptr<discretisation> disc_;
 
-        //- Joint law per class, the classes' names and contact penalties
-        std::vector<std::unique_ptr<jointLaw>> jointLaws_;
-        std::vector<std::string> jointClassNames_;
-        std::vector<double> classKc_;
-
-        //- Joint class per joint (index into jointLaws_), the joints of
-        //  each class (empty lists where one class has them all), and
-        //  whether a joint is inter-grain
-        std::vector<unsigned char> jointClass_;
-        std::vector<std::vector<int>> classJoints_;
-        std::vector<char> jointInterGrain_;
-
-        //- In-situ stress carried by the joints (6 per joint, the mean of
-        //  the two elements' initial stress; empty when all are zero; see
-        //  jointKernelData::jointS0)
-        std::vector<double> jointS0_;
-
-        //- Per-pair history, the laws' own (jointStateStride_ doubles a
-        //  pair, the largest stateSize() of the laws; empty when none
-        //  keeps any)
-        std::vector<double> jointState_;
-        int jointStateStride_ = 0;
-
-        //- The history of pair p of joint j
-        const double* pairState(const int j, const int p) const
-        {
-            return jointState_.data()
-              + (size_t(j)*dim_ + p)*jointStateStride_;
-        }
-
-        //- Failure mode being set by the joint kernel, mode and time of
-        //  breaking per joint, the broken list, counts by mode
-        std::vector<signed char> jointBreaking_;
-        std::vector<signed char> jointMode_;
-        std::vector<double> jointBreakTime_;
-        std::vector<crack> cracks_;
-        std::array<int, 3> nMode_{{0, 0, 0}};
+        //- The joints (classes, laws, history, what broke)
+        std::unique_ptr<jointSet> joints_;
 
         //- Fracture dissipation of the last force evaluation [J]
         double fractureStep_ = 0;
@@ -637,10 +527,6 @@ private:
         //- Gravity that varies in time (empty: gravity_ stays)
         std::function<std::array<double, 3>(double)> gravityOf_;
 
-        //- Throw fdem::error for a material whose in-situ stress is past
-        //  its cohesive joints' strength (tension or Mohr-Coulomb)
-        void checkInitialStress() const;
-
         //- gravity_ at time t from gravityOf_ (checked finite)
         void updateGravity(double t);
 
@@ -661,11 +547,6 @@ private:
 
         //- Wall time by part
         partTimes times_;
-
-        //- Joint broken flags, and whether they changed since contact
-        //  last saw them
-        std::vector<char> jointBroken_;
-        bool jointStateChanged_ = false;
 
         //- Small detached fragments moved rigidly, the volume up to which
         //  they are, and whether joints broke since they were found
@@ -695,9 +576,6 @@ private:
         //- The state saved by saveState() (writeState's bytes)
         std::string saved_;
 
-        //- Damage of every joint (1 broken), for the flow's network
-        std::vector<double> jointDamages() const;
-
 
     // Private member functions
 
@@ -721,7 +599,6 @@ private:
         void updateFragmentModels();
         template<int Dim> void elementStressDim(stressField& s) const;
         void estimateCriticalStep();
-        template<int Dim> void recordBreaking();
 
         //- The state of writeState/readState: one list for both
         template<class Archive> void transferState(Archive& ar);

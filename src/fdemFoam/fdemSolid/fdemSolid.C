@@ -172,7 +172,7 @@ void Foam::functionObjects::fdemSolid::writeFileHeaders()
 
 void Foam::functionObjects::fdemSolid::updateFragments()
 {
-    const label nCracks = label(solid_->cracks().size());
+    const label nCracks = label(solid_->joints().cracks().size());
     if (nCracks != nCracksAtFragments_)
     {
         fragments_ = solid_->fragments();
@@ -254,13 +254,13 @@ void Foam::functionObjects::fdemSolid::writeDatFiles()
     }
     l << endl;
 
-    const label nCracks = solid_->nTensile() + solid_->nShear() + solid_->nMixed();
+    const label nCracks = solid_->joints().nTensile() + solid_->joints().nShear() + solid_->joints().nMixed();
     OFstream& c = cracksFile_();
     writeCurrentTime(c);
-    c   << tab << solid_->nTensile() << tab << solid_->nShear()
-        << tab << solid_->nMixed() << tab << nCracks
-        << tab << (nCracks ? scalar(solid_->nMixed())/nCracks : 0);
-    const std::array<int, 3> nDamaged = solid_->nDamagedByMode();
+    c   << tab << solid_->joints().nTensile() << tab << solid_->joints().nShear()
+        << tab << solid_->joints().nMixed() << tab << nCracks
+        << tab << (nCracks ? scalar(solid_->joints().nMixed())/nCracks : 0);
+    const std::array<int, 3> nDamaged = solid_->joints().nDamagedByMode();
     c   << tab << nDamaged[0] << tab << nDamaged[1] << tab << nDamaged[2]
         << tab << (nDamaged[0] + nDamaged[1] + nDamaged[2]) << endl;
 
@@ -495,16 +495,16 @@ bool Foam::functionObjects::fdemSolid::read(const dictionary& dict)
         << solid_->nElements() << " elements, " << solid_->nNodes()
         << " element-owned nodes, " << solid_->nJoints() << " joints, "
         << solid_->nBoundaryFacets() << " boundary facets" << nl;
-    if (solid_->jointClassNames().size() > 1)
+    if (solid_->joints().classNames().size() > 1)
     {
         // What each class took: a class that selects nothing is a typo's
         // sign (a phase of no grain boundary)
-        labelList n(solid_->jointClassNames().size(), Zero);
-        for (const unsigned char c : solid_->jointClass()) ++n[c];
+        labelList n(solid_->joints().classNames().size(), Zero);
+        for (const unsigned char c : solid_->joints().jointClass()) ++n[c];
         Info<< "    joints by class:";
         forAll(n, k)
         {
-            Info<< (k ? ", " : " ") << solid_->jointClassNames()[k].c_str()
+            Info<< (k ? ", " : " ") << solid_->joints().classNames()[k].c_str()
                 << ' ' << n[k];
         }
         Info<< nl;
@@ -798,7 +798,7 @@ bool Foam::functionObjects::fdemSolid::subIterate()
     const bool first = (iterationStep_ != time_.timeIndex());
     if (first)
     {
-        nCracksAtStep_ = label(solid_->cracks().size());
+        nCracksAtStep_ = label(solid_->joints().cracks().size());
         // From the step's start, the same for every pass
         stepTarget_ = solidTarget();
     }
@@ -832,7 +832,7 @@ bool Foam::functionObjects::fdemSolid::subIterate()
             OFstream& o = iterationsFile_();
             writeCurrentTime(o);
             o << tab << iteration_ << tab << lastResidual_ << tab
-              << solid_->cracks().size() << endl;
+              << solid_->joints().cracks().size() << endl;
         }
         if (lastResidual_ <= tolerance_ || iteration_ >= maxIterations_)
         {
@@ -954,8 +954,8 @@ bool Foam::functionObjects::fdemSolid::execute()
                 << lastResidual_ << ")";
         }
         Info<< ", kinetic " << en.kinetic << " J, elastic " << en.elastic()
-            << " J, cracks " << solid_->nTensile() << " tensile "
-            << solid_->nShear() << " shear " << solid_->nMixed()
+            << " J, cracks " << solid_->joints().nTensile() << " tensile "
+            << solid_->joints().nShear() << " shear " << solid_->joints().nMixed()
             << " mixed";
         if (solid_->flowPtr())
         {
@@ -1157,7 +1157,7 @@ void Foam::functionObjects::fdemSolid::readSolidState(const fileName& file)
     }
     Info<< type() << ' ' << name() << ": restarted from " << file
         << " (solid time " << solid_->time() + timeOrigin_ << " s, "
-        << solid_->nSteps() << " steps, " << solid_->cracks().size()
+        << solid_->nSteps() << " steps, " << solid_->joints().cracks().size()
         << " broken joints)" << nl << endl;
 }
 
@@ -1178,10 +1178,10 @@ bool Foam::functionObjects::fdemSolid::write()
 bool Foam::functionObjects::fdemSolid::end()
 {
     const scalar wall = clock_.elapsedTime();
-    const std::array<int, 3> nDamaged = solid_->nDamagedByMode();
+    const std::array<int, 3> nDamaged = solid_->joints().nDamagedByMode();
     Info<< type() << ' ' << name() << ": " << nSubSteps_ << " solid steps, "
-        << solid_->nTensile() << " tensile, " << solid_->nShear() << " shear, "
-        << solid_->nMixed() << " mixed cracks, " << nFragments_
+        << solid_->joints().nTensile() << " tensile, " << solid_->joints().nShear() << " shear, "
+        << solid_->joints().nMixed() << " mixed cracks, " << nFragments_
         << " fragments, detached " << detachedVolume_ << ", eroded "
         << erodedVolume()[0] << "; damaged joints "
         << nDamaged[0] << " tensile, " << nDamaged[1] << " shear, "

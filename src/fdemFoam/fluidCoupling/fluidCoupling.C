@@ -533,7 +533,7 @@ void Foam::fluidCoupling::carryUnresolvedFragments
     dragCellSet_.clear();
 
     // The fragments change only when joints break
-    const label nCracks = label(solid.cracks().size());
+    const label nCracks = label(solid.joints().cracks().size());
     if (nCracks != nCracksAtFragments_)
     {
         fragments_ = solid.fragments();
@@ -889,7 +889,7 @@ void Foam::fluidCoupling::applyFluidForces
 
     const int dim = solid.dim();
     const std::vector<std::array<int, 3>>& facets = solid.boundaryFacetNodes();
-    const size_t nFaces = facets.size() + 2*solid.cracks().size();
+    const size_t nFaces = facets.size() + 2*solid.joints().cracks().size();
     if (sampleCell_.size() != nFaces)
     {
         sampleCell_.resize(nFaces, -1);
@@ -917,11 +917,11 @@ void Foam::fluidCoupling::applyFluidForces
     const int nv = dim + 1;
     label face = label(facets.size());
     const label nLoaded =
-        nCracks < 0 ? label(solid.cracks().size())
-      : min(nCracks, label(solid.cracks().size()));
+        nCracks < 0 ? label(solid.joints().cracks().size())
+      : min(nCracks, label(solid.joints().cracks().size()));
     for (label ic = 0; ic < nLoaded; ++ic)
     {
-        const fdem::crack& cr = solid.cracks()[ic];
+        const fdem::crack& cr = solid.joints().cracks()[ic];
         const bool load = !solid.crackFlowLoads(cr.joint);
         const std::array<int, 6> jn = solid.jointNodes(cr.joint);
         for (int side = 0; side < 2; ++side)
@@ -1063,7 +1063,7 @@ void Foam::fluidCoupling::checkGeometry(const fileName& meshName) const
 bool Foam::fluidCoupling::mapSolid(const fdem::solid& solid, const bool force)
 {
     // Cracks change what is solid at once: map then, whatever the interval
-    const label nCracks = label(solid.cracks().size());
+    const label nCracks = label(solid.joints().cracks().size());
     if
     (
         !force && ++callsSinceMap_ < mapInterval_ && nCracks == nCracksAtMap_

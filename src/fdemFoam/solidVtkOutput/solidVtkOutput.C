@@ -107,7 +107,7 @@ Foam::fileName Foam::solidVtkOutput::write
     std::vector<double> damage(nElements, 0.0);
     for (int j = 0; j < solid.nJoints(); ++j)
     {
-        const double D = solid.jointDamage(j);
+        const double D = solid.joints().jointDamage(j);
         if (D <= 0) continue;
         const std::array<int, 6> nodes = solid.jointNodes(j);
         for (const int n : {nodes[0], nodes[1]})
@@ -196,7 +196,7 @@ Foam::fileName Foam::solidVtkOutput::writeCracks
     mkDir(dir);
 
     const int dim = solid.dim();
-    const std::vector<fdem::crack>& cracks = solid.cracks();
+    const std::vector<fdem::crack>& cracks = solid.joints().cracks();
     const int nCracks = int(cracks.size());
 
     // The facet of each broken joint on its first side: nodes 0, 2 (, 4)
@@ -237,7 +237,7 @@ Foam::fileName Foam::solidVtkOutput::writeCracks
     vtk.addCellData("mode", mode);
     vtk.addCellData("time", breakTime);
     vtk.addCellData("interGrain", interGrain);
-    if (solid.jointClassNames().size() > 1)
+    if (solid.joints().classNames().size() > 1)
     {
         vtk.addCellData("jointClass", jointClass);
     }

@@ -62,15 +62,15 @@ discRun loadDisc
     fdem::solid s(mesh, set);
     discRun r;
     r.nJoints = s.nJoints();
-    r.nInter = s.nInterGrainJoints();
+    r.nInter = s.joints().nInterGrain();
     const double dt = s.stableTimeStep();
-    while (s.time() < tEnd && int(s.cracks().size()) < nStop)
+    while (s.time() < tEnd && int(s.joints().cracks().size()) < nStop)
     {
         s.step(dt);
         ++r.steps;
         r.peakLoad = std::max(r.peakLoad, -s.loads()[0].force[1]);
     }
-    r.cracks = s.cracks();
+    r.cracks = s.joints().cracks();
     r.time = s.time();
     (void)R;
     return r;
@@ -176,8 +176,8 @@ std::vector<fdem::crack> pullBar(int threads)
     set.boundaryConditions.push_back({"right", fdem::bcType::velocity, {true, false, false}, {2, 0, 0}});
     fdem::solid s(fdem::rectangleMesh(Lx, Ly, 100, 50), set);
     const double dt = s.stableTimeStep();
-    for (int i = 0; i < 500 && s.cracks().size() < 200; ++i) s.step(dt);
-    return s.cracks();
+    for (int i = 0; i < 500 && s.joints().cracks().size() < 200; ++i) s.step(dt);
+    return s.joints().cracks();
 }
 
 } // End anonymous namespace

@@ -119,8 +119,8 @@ TEST(fractureSettings, classesAndStableStep)
     set.materials["2"] = set.materials["solid"];
     set.materials.erase("solid");
     fdem::solid s(m, set);
-    EXPECT_EQ(s.nInterGrainJoints(), 4);
-    EXPECT_EQ(s.jointState(0), fdem::jointStatus::intact);
+    EXPECT_EQ(s.joints().nInterGrain(), 4);
+    EXPECT_EQ(s.joints().status(0), fdem::jointStatus::intact);
 
     // Undrained P-wave modulus in the stable step
     const double dt0 = s.stableTimeStep();

@@ -89,14 +89,14 @@ TEST(jointClasses, selectedByPhase)
     fdem::solid probe(m, set);
     const std::vector<std::string> names =
         {"joints", "quartzFeldspar", "quartzGrains", "intraGrain"};
-    ASSERT_EQ(probe.jointClassNames(), names);
+    ASSERT_EQ(probe.joints().classNames(), names);
     std::vector<int> n(4, 0);
-    for (const unsigned char c : probe.jointClass()) ++n[c];
+    for (const unsigned char c : probe.joints().jointClass()) ++n[c];
     std::printf("  joints by class: joints %d, quartzFeldspar %d, "
         "quartzGrains %d, intraGrain %d (expected 0 4 36 18)\n",
         n[0], n[1], n[2], n[3]);
     EXPECT_EQ(n, (std::vector<int>{0, 4, 36, 18}));
-    EXPECT_EQ(probe.nInterGrainJoints(), 4);
+    EXPECT_EQ(probe.joints().nInterGrain(), 4);
 
     // Peak strain ft/E over ~100 transits of the bar
     const double dt = probe.stableTimeStep();
@@ -108,14 +108,14 @@ TEST(jointClasses, selectedByPhase)
     double peak = 0, atCrack = 0;
     const long nMax = long(3*tPeak/dt);
     long i = 0;
-    for (; i < nMax && s.cracks().empty(); ++i)
+    for (; i < nMax && s.joints().cracks().empty(); ++i)
     {
         s.step(dt);
         peak = std::max(peak, -s.loads()[0].force[0]);
-        if (!s.cracks().empty()) atCrack = peak;
+        if (!s.joints().cracks().empty()) atCrack = peak;
     }
-    ASSERT_FALSE(s.cracks().empty()) << "no crack after " << i << " steps";
-    const fdem::crack& c = s.cracks()[0];
+    ASSERT_FALSE(s.joints().cracks().empty()) << "no crack after " << i << " steps";
+    const fdem::crack& c = s.joints().cracks()[0];
     std::printf("  first crack after %ld steps (%.1f us): class %d, "
         "inter-grain %d, x = %.3f mm; peak reaction %.1f N/m vs ft Ly = "
         "%.1f (ratio %.4f, tol 3 %%)\n", i, 1e6*i*dt, c.jointClass,

@@ -71,7 +71,7 @@ jointRun pull
 
     jointRun r;
     double b0 = 0;
-    for (long i = 1; i <= 3*N && s.cracks().empty(); ++i)
+    for (long i = 1; i <= 3*N && s.joints().cracks().empty(); ++i)
     {
         s.step(dt);
         if (i == 1) b0 = s.energy().balance();
@@ -83,8 +83,8 @@ jointRun pull
     }
     r.fracture = s.energy().fracture/L;
     r.drift = (s.energy().balance() - b0)/s.energy().fracture;
-    r.nCracks = int(s.cracks().size());
-    if (r.nCracks) r.mode = s.cracks()[0].mode;
+    r.nCracks = int(s.joints().cracks().size());
+    if (r.nCracks) r.mode = s.joints().cracks()[0].mode;
     return r;
 }
 
