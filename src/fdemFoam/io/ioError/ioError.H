@@ -1,5 +1,5 @@
 /*---------------------------------------------------------------------------*\
-  fdemFoam: the FDEM core (plain C++17, no OpenFOAM headers)
+  fdemFoam: mesh input and VTK output (plain C++17, no OpenFOAM headers)
 
 Class
     fdem::ioError
