@@ -5,12 +5,20 @@
 
 #include "vtkWriter.H"
 #include "atomicFile.H"
-#include "xmlText.H"
 
-#include <charconv>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkSmartPointer.h>
+#include <vtkTypeInt32Array.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <algorithm>
 
 namespace fdem
 {
@@ -18,92 +26,35 @@ namespace fdem
 namespace
 {
 
-bool littleEndian()
+//- A VTK array of the values of one data array
+vtkSmartPointer<vtkDataArray> vtkArray
+(
+    const std::string& name,
+    const int nComponents,
+    const bool isInt,
+    const std::vector<double>& real,
+    const std::vector<std::int32_t>& integer
+)
 {
-    const std::uint16_t one = 1;
-    unsigned char c;
-    std::memcpy(&c, &one, 1);
-    return c == 1;
-}
-
-
-using xmlText::appendNumber;
-
-
-//- Base64 of a byte range, padded
-void appendBase64(std::string& out, const unsigned char* p, std::size_t n)
-{
-    static const char* table =
-        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::size_t i = 0;
-    for (; i + 3 <= n; i += 3)
+    vtkSmartPointer<vtkDataArray> a;
+    if (isInt)
     {
-        const unsigned v = (p[i] << 16) | (p[i + 1] << 8) | p[i + 2];
-        out += table[(v >> 18) & 63];
-        out += table[(v >> 12) & 63];
-        out += table[(v >> 6) & 63];
-        out += table[v & 63];
+        auto ia = vtkSmartPointer<vtkTypeInt32Array>::New();
+        ia->SetNumberOfComponents(nComponents);
+        ia->SetNumberOfTuples(vtkIdType(integer.size()/nComponents));
+        std::copy(integer.begin(), integer.end(), ia->GetPointer(0));
+        a = ia;
     }
-    if (n - i == 1)
+    else
     {
-        const unsigned v = p[i] << 16;
-        out += table[(v >> 18) & 63];
-        out += table[(v >> 12) & 63];
-        out += "==";
+        auto da = vtkSmartPointer<vtkDoubleArray>::New();
+        da->SetNumberOfComponents(nComponents);
+        da->SetNumberOfTuples(vtkIdType(real.size()/nComponents));
+        std::copy(real.begin(), real.end(), da->GetPointer(0));
+        a = da;
     }
-    else if (n - i == 2)
-    {
-        const unsigned v = (p[i] << 16) | (p[i + 1] << 8);
-        out += table[(v >> 18) & 63];
-        out += table[(v >> 12) & 63];
-        out += table[(v >> 6) & 63];
-        out += '=';
-    }
-}
-
-
-//- A typed view of one array to write
-struct arrayView
-{
-    const char* vtkType;
-    std::string name;
-    int nComponents;
-    const void* data;
-    std::size_t n;          // number of values
-    std::size_t valueSize;  // bytes per value
-    int kind;               // 0 double, 1 int32, 2 uint8
-
-    std::size_t nBytes() const { return n*valueSize; }
-};
-
-
-//- The values of an array as ASCII, a few per line
-void appendAscii(std::string& out, const arrayView& a)
-{
-    for (std::size_t i = 0; i < a.n; ++i)
-    {
-        out += (i % 9 == 0) ? "\n          " : " ";
-        switch (a.kind)
-        {
-            case 0:
-                appendNumber(out, static_cast<const double*>(a.data)[i]);
-                break;
-            case 1:
-                appendNumber
-                (
-                    out,
-                    long(static_cast<const std::int32_t*>(a.data)[i])
-                );
-                break;
-            default:
-                appendNumber
-                (
-                    out,
-                    long(static_cast<const std::uint8_t*>(a.data)[i])
-                );
-        }
-    }
-    out += "\n        ";
+    a->SetName(name.c_str());
+    return a;
 }
 
 } // End anonymous namespace
@@ -468,157 +419,87 @@ void vtkWriter::clearData()
 
 void vtkWriter::write(const std::string& fileName) const
 {
-    const auto view = [](const dataArray& a)
+    // The grid as VTK's objects; VTK's XML writer encodes it
+    auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
     {
-        return a.isInt
-          ? arrayView
-            {
-                "Int32", a.name, a.nComponents, a.integer.data(),
-                a.integer.size(), 4, 1
-            }
-          : arrayView
-            {
-                "Float64", a.name, a.nComponents, a.real.data(),
-                a.real.size(), 8, 0
-            };
-    };
-
-    // All arrays in the order they are written
-    std::vector<arrayView> fieldArrays, pointArrays, cellArrays, geomArrays;
-    if (haveTime_)
+        auto xyz = vtkSmartPointer<vtkDoubleArray>::New();
+        xyz->SetNumberOfComponents(3);
+        xyz->SetNumberOfTuples(nPoints());
+        std::copy(points_.begin(), points_.end(), xyz->GetPointer(0));
+        auto points = vtkSmartPointer<vtkPoints>::New();
+        points->SetData(xyz);
+        grid->SetPoints(points);
+    }
     {
-        fieldArrays.push_back
+        // 32-bit connectivity and offsets (VTK's own: a leading 0)
+        auto offsets = vtkSmartPointer<vtkTypeInt32Array>::New();
+        offsets->SetNumberOfValues(nCells() + 1);
+        offsets->SetValue(0, 0);
+        for (int c = 0; c < nCells(); ++c) offsets->SetValue(c + 1, offsets_[c]);
+        auto connectivity = vtkSmartPointer<vtkTypeInt32Array>::New();
+        connectivity->SetNumberOfValues(vtkIdType(connectivity_.size()));
+        std::copy
         (
-            {"Float64", "TimeValue", 1, &time_, 1, 8, 0}
+            connectivity_.begin(), connectivity_.end(),
+            connectivity->GetPointer(0)
+        );
+        auto cells = vtkSmartPointer<vtkCellArray>::New();
+        cells->SetData(offsets, connectivity);
+        auto types = vtkSmartPointer<vtkUnsignedCharArray>::New();
+        types->SetNumberOfValues(nCells());
+        std::copy(types_.begin(), types_.end(), types->GetPointer(0));
+        grid->SetCells(types, cells);
+    }
+    for (const dataArray& a : pointData_)
+    {
+        grid->GetPointData()->AddArray
+        (
+            vtkArray(a.name, a.nComponents, a.isInt, a.real, a.integer)
         );
     }
-    for (const dataArray& a : pointData_) pointArrays.push_back(view(a));
-    for (const dataArray& a : cellData_) cellArrays.push_back(view(a));
-    geomArrays.push_back
-    (
-        {"Float64", "Points", 3, points_.data(), points_.size(), 8, 0}
-    );
-    geomArrays.push_back
-    (
-        {
-            "Int32", "connectivity", 1, connectivity_.data(),
-            connectivity_.size(), 4, 1
-        }
-    );
-    geomArrays.push_back
-    (
-        {"Int32", "offsets", 1, offsets_.data(), offsets_.size(), 4, 1}
-    );
-    geomArrays.push_back
-    (
-        {"UInt8", "types", 1, types_.data(), types_.size(), 1, 2}
-    );
-
-    std::string xml;
-    std::vector<const arrayView*> appended;
-    std::uint64_t offset = 0;
-
-    const auto dataArrayXml = [&](const arrayView& a, const char* indent)
+    for (const dataArray& a : cellData_)
     {
-        xml += indent;
-        xml += "<DataArray type=\"";
-        xml += a.vtkType;
-        xml += "\" Name=\"" + xmlText::escape(a.name) + "\"";
-        if (a.nComponents != 1)
-        {
-            xml += " NumberOfComponents=\"" + std::to_string(a.nComponents)
-                + "\"";
-        }
-        if (haveTime_ && &a == &fieldArrays.front())
-        {
-            xml += " NumberOfTuples=\"1\"";
-        }
-        switch (format_)
-        {
-            case format::appended:
-            {
-                xml += " format=\"appended\" offset=\"" + std::to_string(offset)
-                    + "\"/>\n";
-                offset += sizeof(std::uint64_t) + a.nBytes();
-                appended.push_back(&a);
-                break;
-            }
-            case format::base64:
-            {
-                xml += " format=\"binary\">\n";
-                xml += indent;
-                xml += "  ";
-                const std::uint64_t nb = a.nBytes();
-                appendBase64
-                (
-                    xml, reinterpret_cast<const unsigned char*>(&nb), 8
-                );
-                appendBase64
-                (
-                    xml,
-                    static_cast<const unsigned char*>(a.data),
-                    a.nBytes()
-                );
-                xml += "\n";
-                xml += indent;
-                xml += "</DataArray>\n";
-                break;
-            }
-            case format::ascii:
-            {
-                xml += " format=\"ascii\">";
-                appendAscii(xml, a);
-                xml += "</DataArray>\n";
-                break;
-            }
-        }
-    };
-
-    xml +=
-        "<?xml version=\"1.0\"?>\n"
-        "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"";
-    xml += littleEndian() ? "LittleEndian" : "BigEndian";
-    xml += "\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n";
-    if (!fieldArrays.empty())
-    {
-        xml += "    <FieldData>\n";
-        for (const arrayView& a : fieldArrays) dataArrayXml(a, "      ");
-        xml += "    </FieldData>\n";
+        grid->GetCellData()->AddArray
+        (
+            vtkArray(a.name, a.nComponents, a.isInt, a.real, a.integer)
+        );
     }
-    xml += "    <Piece NumberOfPoints=\"" + std::to_string(nPoints())
-        + "\" NumberOfCells=\"" + std::to_string(nCells()) + "\">\n";
-    xml += "      <PointData>\n";
-    for (const arrayView& a : pointArrays) dataArrayXml(a, "        ");
-    xml += "      </PointData>\n      <CellData>\n";
-    for (const arrayView& a : cellArrays) dataArrayXml(a, "        ");
-    xml += "      </CellData>\n      <Points>\n";
-    dataArrayXml(geomArrays[0], "        ");
-    xml += "      </Points>\n      <Cells>\n";
-    for (std::size_t i = 1; i < geomArrays.size(); ++i)
+    if (haveTime_)
     {
-        dataArrayXml(geomArrays[i], "        ");
+        auto t = vtkSmartPointer<vtkDoubleArray>::New();
+        t->SetName("TimeValue");
+        t->SetNumberOfValues(1);
+        t->SetValue(0, time_);
+        grid->GetFieldData()->AddArray(t);
     }
-    xml += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
 
+    auto writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
+    writer->SetInputData(grid);
+    writer->SetCompressorTypeToNone();
+    writer->SetHeaderTypeToUInt64();
+    switch (format_)
+    {
+        case format::ascii: writer->SetDataModeToAscii(); break;
+        case format::base64: writer->SetDataModeToBinary(); break;
+        case format::appended:
+            writer->SetDataModeToAppended();
+            writer->EncodeAppendedDataOff();
+            break;
+    }
+    writer->WriteToOutputStringOn();
+    if (writer->Write() != 1)
+    {
+        throw ioError
+        (
+            ioError::where(fileName) + "VTK's XML writer failed (error code "
+          + std::to_string(writer->GetErrorCode()) + ")"
+        );
+    }
+    const std::string text = writer->GetOutputString();
     writeAtomically
     (
         fileName,
-        [&](std::ostream& os)
-        {
-            os.write(xml.data(), xml.size());
-            if (format_ == format::appended)
-            {
-                os << "  <AppendedData encoding=\"raw\">\n   _";
-                for (const arrayView* a : appended)
-                {
-                    const std::uint64_t nb = a->nBytes();
-                    os.write(reinterpret_cast<const char*>(&nb), sizeof(nb));
-                    os.write(static_cast<const char*>(a->data), nb);
-                }
-                os << "\n  </AppendedData>\n";
-            }
-            os << "</VTKFile>\n";
-        }
+        [&](std::ostream& os) { os.write(text.data(), text.size()); }
     );
 }
 

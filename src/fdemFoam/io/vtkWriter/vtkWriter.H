@@ -10,15 +10,17 @@ Description
     (connectivity, end offsets, cell types), and any number of point and
     cell data arrays of Float64 or Int32.
 
-    Formats (all read by VTK >= 6 / ParaView):
+    The file is VTK's own: the arrays are handed to VTK (libvtk9) as a
+    vtkUnstructuredGrid and written by its vtkXMLUnstructuredGridWriter
+    (uncompressed, UInt64 headers, 32-bit connectivity), so that it stays
+    what ParaView reads, and VTK's parallel pieces are there when the
+    solid is distributed. Formats:
     - appended (default): raw binary in an <AppendedData encoding="raw">
-      block, each array preceded by its byte count (UInt64 header); the
-      smallest and fastest.
-    - base64: format="binary" inline; header and data base64-encoded
-      separately, as VTK's own writer does.
-    - ascii: plain text, for tests and debugging; doubles are written in
-      the shortest form that reads back to the same value.
-    byte_order is the machine's own.
+      block, each array preceded by its byte count; the smallest and
+      fastest.
+    - base64: format="binary" inline, base64-encoded.
+    - ascii: plain text, for tests and debugging (doubles to 17 digits:
+      they read back to the same value).
 
     Data arrays: scalars (1 component), vectors (3), symmetric tensors
     given as xx yy zz xy yz xz. A symmetric tensor is written with 9
