@@ -4,7 +4,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "vtkWriter.H"
-#include "atomicFile.H"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -19,6 +18,7 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <algorithm>
+#include <cstdio>
 
 namespace fdem
 {
@@ -486,21 +486,29 @@ void vtkWriter::write(const std::string& fileName) const
             writer->EncodeAppendedDataOff();
             break;
     }
-    writer->WriteToOutputStringOn();
+    // Straight to file.tmp, then renamed (a reader never sees half a
+    // file; a string in memory first cost twice the time)
+    const std::string tmp = fileName + ".tmp";
+    writer->SetFileName(tmp.c_str());
     if (writer->Write() != 1)
+    {
+        std::remove(tmp.c_str());
+        throw ioError
+        (
+            ioError::where(fileName) + "cannot write (VTK's XML writer's "
+            "error code " + std::to_string(writer->GetErrorCode()) + "): "
+            "allowed a path in an existing, writable folder on a file "
+            "system with space"
+        );
+    }
+    if (std::rename(tmp.c_str(), fileName.c_str()) != 0)
     {
         throw ioError
         (
-            ioError::where(fileName) + "VTK's XML writer failed (error code "
-          + std::to_string(writer->GetErrorCode()) + ")"
+            ioError::where(fileName) + "cannot rename " + tmp
+          + " to it: allowed a writable target"
         );
     }
-    const std::string text = writer->GetOutputString();
-    writeAtomically
-    (
-        fileName,
-        [&](std::ostream& os) { os.write(text.data(), text.size()); }
-    );
 }
 
 } // End namespace fdem
