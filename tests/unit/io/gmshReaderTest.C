@@ -851,3 +851,67 @@ TEST(gmshReader, physicalPointKeptAndCheckedOnTheMesh)
     EXPECT_NE(msg.find("physical point group 'probe' is on no cell's vertex"),
         std::string::npos) << msg;
 }
+
+
+// A file that is not .msh goes through the gmsh program (in its own
+// process) and then the checks here: the unit square written by gmsh as
+// UNV and as INRIA .mesh reads as the msh 4.1 mesh does (the same cells,
+// area 1 to 1e-12; UNV keeps the groups and their names, .mesh neither:
+// gmsh reads its references as elementary entities, so no facet carries
+// a group);
+// a UNV file cut in half is an ioError naming it and quoting gmsh, and a
+// missing one says so
+TEST(gmshReader, otherFormatsThroughGmsh)
+{
+    if (!haveGmsh()) GTEST_SKIP() << "/usr/bin/gmsh not found";
+    tempDir dir;
+    const std::string geo = dir/"square.geo";
+    writeFile
+    (
+        geo,
+        "Point(1) = {0, 0, 0, 0.1}; Point(2) = {1, 0, 0, 0.1};\n"
+        "Point(3) = {1, 1, 0, 0.1}; Point(4) = {0, 1, 0, 0.1};\n"
+        "Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4};\n"
+        "Line(4) = {4, 1};\n"
+        "Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};\n"
+        "Physical Curve(\"bottom\") = {1};\n"
+        "Physical Surface(\"solid\") = {1};\n"
+    );
+    const conformingMesh ref = gmshReader::read(runGmsh(dir, geo, 2, "msh41"));
+    const auto area = [](const conformingMesh& m)
+    {
+        double a = 0;
+        for (const auto& c : m.cells) a += 0.5*cross2(m, c[0], c[1], c[2]);
+        return a;
+    };
+    for (const std::string fmt : {"unv", "mesh"})
+    {
+        SCOPED_TRACE(fmt);
+        const std::string file = dir/("square." + fmt);
+        std::string log;
+        ASSERT_EQ(fdemTest::run("/usr/bin/gmsh -2 -format " + fmt + " '" + geo
+            + "' -o '" + file + "'", log), 0) << log;
+        const conformingMesh m = gmshReader::read(file);
+        EXPECT_EQ(m.dim, 2);
+        EXPECT_EQ(m.nCells(), ref.nCells());
+        EXPECT_NEAR(area(m), 1, 1e-12);
+        if (fmt == "unv")
+        {
+            EXPECT_EQ(m.facets.size(), ref.facets.size());
+            EXPECT_NO_THROW(gmshReader::groupTag(m, 2, "solid"));
+            EXPECT_NO_THROW(gmshReader::groupTag(m, 1, "bottom"));
+        }
+
+        if (fmt == "unv")
+        {
+            const std::string text = fdemTest::readFile(file);
+            const std::string cut = dir/"cut.unv";
+            writeFile(cut, text.substr(0, text.size()/2));
+            const std::string msg = readError(cut);
+            EXPECT_NE(msg.find(cut), std::string::npos) << msg;
+            EXPECT_NE(msg.find("gmsh"), std::string::npos) << msg;
+            const std::string none = readError(dir/"none.unv");
+            EXPECT_NE(none.find("cannot open the file"), std::string::npos) << none;
+        }
+    }
+}

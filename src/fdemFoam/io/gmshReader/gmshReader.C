@@ -11,11 +11,18 @@ Description
 
 #include "gmshReader.H"
 
+#include <cerrno>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -1325,9 +1332,158 @@ gmshReader::gmshReader(const std::string& fileName)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+namespace
+{
+
+//- Whether the file is read here (a .msh file) rather than through gmsh
+bool isMsh(const std::string& fileName)
+{
+    const std::size_t dot = fileName.find_last_of('.');
+    const std::size_t slash = fileName.find_last_of('/');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+    {
+        return false;
+    }
+    std::string ext = fileName.substr(dot + 1);
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == "msh";
+}
+
+
+//- The last lines of a log file (for a message)
+std::string tail(const std::string& file, const std::size_t nLines)
+{
+    std::ifstream is(file);
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(is, l);)
+    {
+        if (!l.empty()) lines.push_back(l);
+    }
+    std::string out;
+    for
+    (
+        std::size_t i = lines.size() > nLines ? lines.size() - nLines : 0;
+        i < lines.size();
+        ++i
+    )
+    {
+        out += (out.empty() ? "" : " | ") + lines[i];
+    }
+    return out;
+}
+
+} // End anonymous namespace
+
+
 conformingMesh gmshReader::read(const std::string& fileName)
 {
-    return gmshReader(fileName).release();
+    if (isMsh(fileName))
+    {
+        return gmshReader(fileName).release();
+    }
+
+    // Another format gmsh reads (UNV, INRIA .mesh, VTK, MED, ...): gmsh
+    // itself converts it to msh 4.1 in a process of its own (its readers
+    // crash on some damaged files: bench/meshReaders), then the checks
+    // here
+    {
+        std::ifstream is(fileName);
+        if (!is)
+        {
+            throw ioError
+            (
+                ioError::where(fileName) + "cannot open the file: allowed "
+                "an existing, readable mesh file"
+            );
+        }
+    }
+    char dirTemplate[] = "/tmp/fdemMeshXXXXXX";
+    if (!mkdtemp(dirTemplate))
+    {
+        throw ioError
+        (
+            ioError::where(fileName) + "cannot make a folder in /tmp to "
+            "convert it: allowed a writable /tmp, or the mesh as .msh"
+        );
+    }
+    const std::string dir = dirTemplate;
+    const std::string msh = dir + "/mesh.msh", log = dir + "/gmsh.log";
+    const auto cleanUp = [&]()
+    {
+        std::remove(msh.c_str());
+        std::remove(log.c_str());
+        rmdir(dir.c_str());
+    };
+
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen
+    (
+        &actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644
+    );
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    std::vector<std::string> args
+    {
+        "gmsh", fileName, "-save", "-format", "msh41", "-o", msh, "-v", "2"
+    };
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid;
+    const int spawned = posix_spawnp
+    (
+        &pid, "gmsh", &actions, nullptr, argv.data(), environ
+    );
+    posix_spawn_file_actions_destroy(&actions);
+    if (spawned != 0)
+    {
+        cleanUp();
+        throw ioError
+        (
+            ioError::where(fileName) + "not a .msh file, and the gmsh "
+            "program that converts other formats was not found ("
+          + std::strerror(spawned) + "): allowed a .msh file (gmsh 2.2, "
+            "4.0, 4.1), or gmsh on the PATH (Debian package gmsh)"
+        );
+    }
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+    const bool converted =
+        WIFEXITED(status) && WEXITSTATUS(status) == 0
+     && std::ifstream(msh).good();
+    if (!converted)
+    {
+        const std::string how = WIFSIGNALED(status)
+          ? "gmsh crashed (signal " + std::to_string(WTERMSIG(status)) + ")"
+          : "gmsh failed (exit status "
+          + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1)
+          + ")";
+        const std::string said = tail(log, 3);
+        cleanUp();
+        throw ioError
+        (
+            ioError::where(fileName) + "not a .msh file, and converting it "
+            "with gmsh (gmsh file -save -format msh41): " + how
+          + (said.empty() ? std::string() : "; it said: " + said)
+          + ": allowed a mesh file gmsh reads (msh, unv, mesh, vtk, med, "
+            "...)"
+        );
+    }
+    try
+    {
+        conformingMesh m = gmshReader(msh).release();
+        cleanUp();
+        return m;
+    }
+    catch (const ioError& err)
+    {
+        cleanUp();
+        throw ioError
+        (
+            ioError::where(fileName) + "converted by gmsh to msh 4.1: "
+          + err.what()
+        );
+    }
 }
 
 

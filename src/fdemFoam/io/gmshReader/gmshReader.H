@@ -18,6 +18,14 @@ Description
     $Periodic, $NodeData, $PartitionedEntities) are skipped; the sections
     may come in any order after $MeshFormat.
 
+    A file that is not .msh (any format gmsh reads: UNV, INRIA .mesh, VTK,
+    MED, ...) is converted by the gmsh program (gmsh file -save -format
+    msh41, Debian package gmsh) in a process of its own, and the result
+    read and checked as above; gmsh failing or crashing on it is an
+    ioError naming the file and quoting gmsh. Not in this process through
+    gmsh's API: its readers crash (SIGSEGV) on 9 of 40 damaged msh 4.1
+    binary files (bench/meshReaders), which this reader refuses.
+
     What goes where:
     - dim is 3 if the file has any tetrahedra, else 2 if it has triangles;
       neither is an error. A 2D mesh must lie in a plane z = constant
