@@ -70,4 +70,28 @@ TEST(stability, invalidSettingsThrow)
     set.boundaryConditions.clear();
     set.safetyFactor = 1.5;
     EXPECT_THROW(fdem::solid(m, set), fdem::error);
+
+    // A fixed or velocity condition on no component of the mesh's space
+    // (components (), or only z in 2D) holds nothing: refused with it
+    set = fdemTest::settings(1e9, 0.3, 1000, 1e10);
+    fdem::boundaryConditionSettings bc;
+    bc.group = "bottom";
+    bc.type = fdem::bcType::velocity;
+    bc.components = {{false, false, true}};
+    set.boundaryConditions = {bc};
+    try
+    {
+        fdem::solid s(m, set);
+        ADD_FAILURE() << "components (z) in 2D not refused";
+    }
+    catch (const fdem::error& e)
+    {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("boundary condition on 'bottom' (velocity): entry "
+            "'components' acts on no component of the 2D mesh: allowed one "
+            "or more of x, y"), std::string::npos) << msg;
+    }
+    bc.components = {{false, true, false}};
+    set.boundaryConditions = {bc};
+    EXPECT_NO_THROW(fdem::solid(m, set));
 }

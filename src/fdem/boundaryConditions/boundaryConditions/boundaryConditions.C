@@ -90,6 +90,20 @@ fdem::boundaryConditions::boundaryConditions
             throw error(msg("boundary condition on '", c.name,
                 "' rampTime = ", s.rampTime, ": allowed >= 0"));
         }
+        if (s.type == bcType::fixed || s.type == bcType::velocity)
+        {
+            // A constraint on no component of the mesh's space holds
+            // nothing: a typo (components (), or only z in 2D)
+            bool any = false;
+            for (int k = 0; k < d.dim_; ++k) any = any || s.components[k];
+            if (!any)
+            {
+                throw error(msg("boundary condition on '", c.name, "' (",
+                    bcTypeToString(s.type), "): entry 'components' acts on "
+                    "no component of the ", d.dim_, "D mesh: allowed one or "
+                    "more of ", d.dim_ == 2 ? "x, y" : "x, y, z"));
+            }
+        }
         if (pointTag >= 0)
         {
             c.nodes = d.pointGroupNodes(pointTag);
