@@ -95,31 +95,31 @@ fdem::solid::solid(const conformingMesh& mesh, const solidSettings& settings)
             (
                 materialConstants::from(m->second, settings.flow.fluid, name)
             );
-            // One law object per model (the laws' constants are the
-            // materials')
+            // Each material's law built (its coefficients checked), one
+            // object kept per model: the laws' constants are the
+            // materials', so two materials of one model share it
+            std::unique_ptr<elementMaterial> own;
+            try
+            {
+                own = elementMaterial::New(m->second.model, m->second.coeffs);
+            }
+            catch (const error& err)
+            {
+                throw error(msg("material '", name, "': ",
+                    std::string(err.what()).substr(6)));
+            }
             int law = 0;
             while
             (
                 law < int(stressLaws_.size())
-             && stressLaws_[law]->type() != m->second.model
+             && stressLaws_[law]->type() != own->type()
             )
             {
                 ++law;
             }
             if (law == int(stressLaws_.size()))
             {
-                try
-                {
-                    stressLaws_.push_back
-                    (
-                        elementMaterial::New(m->second.model, m->second.coeffs)
-                    );
-                }
-                catch (const error& err)
-                {
-                    throw error(msg("material '", name, "': ",
-                        std::string(err.what()).substr(6)));
-                }
+                stressLaws_.push_back(std::move(own));
             }
             materials_.back().law = law;
             materialNames_.push_back(name);

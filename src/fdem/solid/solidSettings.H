@@ -124,7 +124,7 @@ struct jointSettings
 
     //- Contact penalty k_c [Pa] of this class (report Table 4); < 0: not
     //  given. Not used by the joint law: a pass-through for the contact
-    //  (solid::jointClassContactPenalty)
+    //  (jointSet::classContactPenalty)
     double kc = -1;
 };
 

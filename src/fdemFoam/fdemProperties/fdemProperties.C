@@ -419,8 +419,9 @@ void Foam::fdemProperties::readSettings()
     {
         FatalIOErrorInFunction(dict)
             << "entry 'mesh' = " << meshFile_ << " in " << dict.name()
-            << ": no such file; allowed a gmsh .msh file (format 2.2 or"
-            << " 4.1), relative to the case directory" << exit(FatalIOError);
+            << ": no such file; allowed a gmsh .msh file (format 2.2, 4.0"
+            << " or 4.1) or another mesh format gmsh reads (UNV, .mesh,"
+            << " ...), relative to the case directory" << exit(FatalIOError);
     }
 
     const dictionary& materials = dict.subDict("materials");

@@ -16,7 +16,7 @@ Description
 
 Usage
     \verbatim
-    mesh            "constant/disc.msh";   // gmsh 2.2 or 4.1, relative to case
+    mesh            "constant/disc.msh";   // gmsh .msh 2.2/4.x, or any format gmsh reads
 
     materials                              // one per cell physical group
     {
@@ -134,7 +134,7 @@ Usage
     Where the entries comprise:
     \table
         Property        | Description                          | Required | Default
-        mesh            | gmsh file, relative to the case      | yes      |
+        mesh            | mesh file, relative to the case: a gmsh .msh (2.2, 4.0, 4.1), or any format gmsh reads (converted by the gmsh program first) | yes      |
         materials       | dictionary of cell groups            | yes      |
         E               | Young's modulus [Pa], > 0            | yes      |
         nu              | Poisson's ratio, in (-1, 0.5)        | yes      |
@@ -144,7 +144,7 @@ Usage
         initialStress   | in-situ stress, symmTensor (xx xy xz yy yz zz) [Pa], tension positive | no | 0
         initialVelocity | velocity of the group's nodes at the start [m/s] (a thrown fragment; a restart reads the state instead) | no | (0 0 0)
         phase           | the group's phase (mineral), which joint classes select by | no | the group's name
-        model (materials) | stress law of the elements: stVenantKirchhoff (S = lambda tr(E) I + 2 G E) or neoHookean (compressible, W = G/2 (tr C - 3) - G ln J + lambda/2 (ln J)^2: bounded as J -> 0), both from E, nu | no | stVenantKirchhoff
+        model (materials) | stress law of the elements: stVenantKirchhoff (S = lambda tr(E) I + 2 G E) or neoHookean (compressible, W = G/2 (tr C - 3) - G ln J + lambda/2 (ln J)^2: its energy grows without bound as J -> 0, an element resists being crushed; stiffer under compression than the stable step assumes: a smaller safetyFactor where elements are crushed), both from E, nu | no | stVenantKirchhoff
         poroModel       | pore pressure: none, biotUndrained or biotDrained (Darcy flow) | no | none
         biotUndrainedCoeffs | B (0 < B <= 1), nuU (nu < nuU < 0.5), p0 [Pa, compression positive], pMin [Pa] < p0 | with biotUndrained | nuU = nu/0.6, p0 = 0, pMin = -1e5
         biotDrainedCoeffs | permeability [m^2] >= 0; B and nuU as biotUndrained, or porosity (0..1) and Ks [Pa] (Biot-Gassmann); p0 [Pa]; forchheimer beta [1/m] >= 0 | with biotDrained | p0 = 0, forchheimer 0 (Darcy)

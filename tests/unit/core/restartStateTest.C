@@ -7,8 +7,10 @@ Description
         steps and read into a second solid built from the same mesh:
         after 500 more steps each, positions, velocities and the energy
         balance are the same to the bit;
-      - a state cut short, and a state of another mesh (7 x 6 instead of
-        6 x 6 squares), throw fdem::error saying so.
+      - a state cut short, a state of another mesh (7 x 6 instead of
+        6 x 6 squares), and a state of other joint laws (elastic joints,
+        no history, read by a run with cohesive ones), throw fdem::error
+        saying so.
 
 \*---------------------------------------------------------------------------*/
 
@@ -112,3 +114,32 @@ TEST(restartState, refusesCutShortAndOtherMesh)
             << e.what();
     }
 }
+
+
+TEST(restartState, refusesOtherJointLaws)
+{
+    std::stringstream state;
+    block(6)->writeState(state);
+
+    fdem::solidSettings set = fdemTest::settings(1e9, 0.25, 1000, 1e10, 0, 0);
+    set.joints.model = "cohesive";
+    set.joints.coeffs = fdem::modelCoeffs("cohesiveCoeffs");
+    set.joints.coeffs.set("ft", 3.5e6);
+    set.joints.coeffs.set("c", 17.5e6);
+    set.joints.coeffs.set("GI", 1e4);       // above ft^2 h/(2 kn) = 204 J/m^2
+    set.joints.coeffs.set("GII", 1e6);
+    fdem::solid cohesive(fdem::rectangleMesh(1, 1, 6, 6), set);
+    try
+    {
+        cohesive.readState(state, "elastic.state");
+        ADD_FAILURE() << "a state of other joint laws was read";
+    }
+    catch (const fdem::error& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("a state written with other "
+            "joint laws"), std::string::npos) << e.what();
+    }
+}
+
+
+// ************************************************************************* //

@@ -108,6 +108,7 @@ SourceFiles
 #include "jointKernel.H"
 
 #include <cmath>
+#include <type_traits>
 
 namespace fdem
 {
@@ -142,9 +143,17 @@ public:
         double seLast = 0;
     };
 
-    //- A pair's state in the solid's state array
+    //- A pair's state in the joints' state array (a struct of doubles
+    //  only, so that the array's doubles are its members)
     static pairState& stateOf(double* p)
     {
+        static_assert
+        (
+            std::is_standard_layout<pairState>::value
+         && std::is_trivially_copyable<pairState>::value
+         && sizeof(pairState) == 11*sizeof(double),
+            "cohesiveJoint::pairState: 11 doubles"
+        );
         return *reinterpret_cast<pairState*>(p);
     }
 

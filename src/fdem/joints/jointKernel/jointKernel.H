@@ -133,11 +133,13 @@ inline std::array<double, 4> jointPairForces
             {
                 // Pre-stress offset of the opening (current normal)
                 const double* S = in.jointS0 + size_t(j)*6;
+                // (in 2D in the plane: an out-of-plane shear pre-stress
+                // loads no joint)
                 const double t0[3] =
                 {
                     S[0]*n[0] + S[3]*n[1] + S[5]*n[2],
                     S[3]*n[0] + S[1]*n[1] + S[4]*n[2],
-                    S[5]*n[0] + S[4]*n[1] + S[2]*n[2]
+                    Dim == 2 ? 0.0 : S[5]*n[0] + S[4]*n[1] + S[2]*n[2]
                 };
                 double off[3], e0;
                 law.inSituOffset(t0, n, h, off, e0);

@@ -9,7 +9,7 @@ Description
     evaluated per matched node pair (nodal quadrature). One law object
     holds the parameters of one joint class (grain-based model: one per
     class, solidSettings::jointClasses); the per-pair history is the
-    law's own: stateSize() doubles per pair, kept by the solid in one
+    law's own: stateSize() doubles per pair, kept by fdem::jointSet in one
     flat array and read only by the law (damage(), mode()), each pair
     touched by one thread only. The law also owns what follows from its
     stiffness: the in-situ opening of a pre-stressed joint

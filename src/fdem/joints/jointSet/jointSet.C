@@ -104,6 +104,10 @@ fdem::jointSet::jointSet
         };
         jointClass_.assign(d.nJoints_, 0);
         jointInterGrain_.assign(d.nJoints_, 0);
+        materialClasses_.assign
+        (
+            materials.size(), std::vector<char>(nClasses, 0)
+        );
         std::vector<double> hMax(nClasses, 0.0);
         std::vector<int> nOfClass(nClasses, 0);
         for (int j = 0; j < d.nJoints_; ++j)
@@ -126,6 +130,8 @@ fdem::jointSet::jointSet
             jointInterGrain_[j] = inter;
             hMax[k] = std::max(hMax[k], d.jointSize_[j]);
             ++nOfClass[k];
+            materialClasses_[elementMaterial[eA]][k] = 1;
+            materialClasses_[elementMaterial[eB]][k] = 1;
         }
         if
         (
@@ -145,9 +151,11 @@ fdem::jointSet::jointSet
                     own ? settings.jointClasses[k - 1].joints.kc
                         : settings.joints.kc
                 );
-                if (!own && nOfClass[0] == 0 && settings.joints.kn == 0)
+                if (!own && nOfClass[0] == 0 && nClasses > 1)
                 {
-                    // Not given, and the classes take every joint
+                    // The classes take every joint: the default's law
+                    // would only be checked, and its penalty enter the
+                    // stable step
                     jointLaws_.push_back(nullptr);
                     continue;
                 }
@@ -240,10 +248,14 @@ fdem::jointSet::jointSet
 
 double fdem::jointSet::maxPenalty() const
 {
+    // The classes that have joints (a class's penalty elsewhere stiffens
+    // nothing)
     double k = 0;
-    for (const auto& l : jointLaws_)
+    for (size_t c = 0; c < jointLaws_.size(); ++c)
     {
-        if (l) k = std::max(k, l->maxPenalty());
+        bool has = false;
+        for (const auto& m : materialClasses_) has = has || m[c];
+        if (jointLaws_[c] && has) k = std::max(k, jointLaws_[c]->maxPenalty());
     }
     return k;
 }
@@ -312,7 +324,8 @@ bool fdem::jointSet::setBroken(const int j, const bool broken)
 {
     if (j < 0 || j >= nJoints_)
     {
-        throw error(msg("setJointBroken: joint ", j, ": allowed 0..",
+        throw error(msg("setJointBroken (jointSet::setBroken): joint ", j,
+            ": allowed 0..",
             nJoints_ - 1));
     }
     if (bool(broken_[j]) == broken) return false;
@@ -366,11 +379,12 @@ void fdem::jointSet::checkInSituStress
             s3 = e(0);
         }
 
+        // The classes of this material's joints
         const std::string& name = names[k];
-        for (size_t k = 0; k < jointLaws_.size(); ++k)
+        for (size_t c = 0; c < jointLaws_.size(); ++c)
         {
-            if (!jointLaws_[k]) continue;
-            const jointLaw& law = *jointLaws_[k];
+            if (!jointLaws_[c] || !materialClasses_[k][c]) continue;
+            const jointLaw& law = *jointLaws_[c];
             // Every plane through the principal directions of s1 and s3
             const double C = 0.5*(s1 + s3), R = 0.5*(s1 - s3);
             double worst = -HUGE_VAL, sn = 0, tau = 0, ft = 0, fs = 0;
@@ -391,7 +405,7 @@ void fdem::jointSet::checkInSituStress
                 throw error(msg("material '", name, "': entry 'initialStress'"
                     " (effective, pores at p0) has principal stresses ", s1,
                     ", ", s3, " Pa, beyond the joints' strength (class '",
-                    jointClassNames_[k], "'): on the worst plane sigma_n = ",
+                    jointClassNames_[c], "'): on the worst plane sigma_n = ",
                     sn, " Pa, tau = ", tau, " Pa against ft = ", ft,
                     " Pa, c + max(0, -sigma_n) tan(phi) = ", fs, " Pa (",
                     worst, " of it); allowed: an in-situ stress inside the "
@@ -460,7 +474,7 @@ double fdem::jointSet::classContactPenalty(const int cls) const
 {
     if (cls < 0 || cls >= int(classKc_.size()))
     {
-        throw error(msg("jointClassContactPenalty: class ", cls,
+        throw error(msg("jointSet::classContactPenalty: class ", cls,
             ": allowed 0 to ", int(classKc_.size()) - 1));
     }
     return classKc_[cls];

@@ -30,6 +30,7 @@ SourceFiles
 #include "jointKernel.H"
 #include "materialConstants.H"
 #include "solidSettings.H"
+#include "error.H"
 
 #include <array>
 #include <memory>
@@ -73,9 +74,9 @@ class jointSet
         int dim_;
         int nJoints_;
 
-        //- Joint law per class (nullptr: the default class, not given,
-        //  where the classes take every joint), the classes' names and
-        //  contact penalties
+        //- Joint law per class (nullptr: the default class where the
+        //  classes take every joint), the classes' names and contact
+        //  penalties
         std::vector<std::unique_ptr<jointLaw>> jointLaws_;
         std::vector<std::string> jointClassNames_;
         std::vector<double> classKc_;
@@ -86,6 +87,10 @@ class jointSet
         std::vector<unsigned char> jointClass_;
         std::vector<std::vector<int>> classJoints_;
         std::vector<char> jointInterGrain_;
+
+        //- Per material, per class: whether a joint of the class touches
+        //  an element of the material
+        std::vector<std::vector<char>> materialClasses_;
 
         //- In-situ stress carried by the joints (6 per joint, the mean of
         //  the two elements' initial stress; empty when all are zero; see
@@ -254,6 +259,17 @@ template<class Archive>
 void jointSet::transferState(Archive& ar)
 {
     ar(jointState_);
+    // A state of other joint laws (a history of another size): refused,
+    // not read into this run's laws
+    const size_t n = jointStateStride_ > 0
+      ? size_t(nJoints_)*dim_*jointStateStride_ : 0;
+    if (jointState_.size() != n)
+    {
+        throw error(msg("the state's joint history has ", jointState_.size(),
+            " values, this run's joint laws keep ", n, " (", jointStateStride_,
+            " per node pair): a state written with other joint laws; "
+            "allowed a restart with the laws the state was written with"));
+    }
     ar(jointBreaking_);
     ar(jointMode_);
     ar(jointBreakTime_);

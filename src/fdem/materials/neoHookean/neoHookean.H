@@ -19,7 +19,12 @@ Description
     without bound as J -> 0, so an element is not crushed through itself
     (a jet's crushed zone, a fragment's impact). Undefined for J <= 0: an
     inverted element gives a non-finite force, which the solid's
-    non-finite check stops.
+    non-finite check stops. It stiffens under compression (tangent ~
+    lambda (1 - ln J)/J) beyond the reference P-wave modulus the stable
+    step is estimated with: a block released from 40 % compression
+    drifts 1.9 % at the automatic step, 0.5 % at half of it
+    (tests/unit/core stressLaw): a smaller safetyFactor where elements
+    are crushed.
 
     Coefficients: none (the material's E, nu).
 

@@ -23,6 +23,8 @@ Description
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -1397,23 +1399,33 @@ conformingMesh gmshReader::read(const std::string& fileName)
             );
         }
     }
-    char dirTemplate[] = "/tmp/fdemMeshXXXXXX";
-    if (!mkdtemp(dirTemplate))
+    // A folder of its own for gmsh's output, removed on every path out
+    const char* tmpRoot = std::getenv("TMPDIR");
+    std::string dirTemplate =
+        std::string(tmpRoot && *tmpRoot ? tmpRoot : "/tmp") + "/fdemMeshXXXXXX";
+    if (!mkdtemp(dirTemplate.data()))
     {
         throw ioError
         (
-            ioError::where(fileName) + "cannot make a folder in /tmp to "
-            "convert it: allowed a writable /tmp, or the mesh as .msh"
+            ioError::where(fileName) + "cannot make a folder in "
+          + dirTemplate.substr(0, dirTemplate.size() - 15) + " to convert "
+            "it: allowed a writable TMPDIR (or /tmp), or the mesh as .msh"
         );
     }
-    const std::string dir = dirTemplate;
-    const std::string msh = dir + "/mesh.msh", log = dir + "/gmsh.log";
-    const auto cleanUp = [&]()
+    struct folderGuard
     {
-        std::remove(msh.c_str());
-        std::remove(log.c_str());
-        rmdir(dir.c_str());
-    };
+        std::string dir;
+        ~folderGuard()
+        {
+            std::error_code ec;
+            std::filesystem::remove_all(dir, ec);
+        }
+    } guard{dirTemplate};
+    const std::string& dir = guard.dir;
+    const std::string msh = dir + "/mesh.msh", log = dir + "/gmsh.log";
+    // A name gmsh would take for an option
+    const std::string input =
+        !fileName.empty() && fileName[0] == '-' ? "./" + fileName : fileName;
 
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
@@ -1424,7 +1436,8 @@ conformingMesh gmshReader::read(const std::string& fileName)
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
     std::vector<std::string> args
     {
-        "gmsh", fileName, "-save", "-format", "msh41", "-o", msh, "-v", "2"
+        "gmsh", input, "-save_all", "-save", "-format", "msh41", "-o", msh,
+        "-v", "2"
     };
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
@@ -1437,7 +1450,6 @@ conformingMesh gmshReader::read(const std::string& fileName)
     posix_spawn_file_actions_destroy(&actions);
     if (spawned != 0)
     {
-        cleanUp();
         throw ioError
         (
             ioError::where(fileName) + "not a .msh file, and the gmsh "
@@ -1447,9 +1459,10 @@ conformingMesh gmshReader::read(const std::string& fileName)
         );
     }
     int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+    pid_t waited;
+    while ((waited = waitpid(pid, &status, 0)) < 0 && errno == EINTR) {}
     const bool converted =
-        WIFEXITED(status) && WEXITSTATUS(status) == 0
+        waited == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0
      && std::ifstream(msh).good();
     if (!converted)
     {
@@ -1459,11 +1472,10 @@ conformingMesh gmshReader::read(const std::string& fileName)
           + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1)
           + ")";
         const std::string said = tail(log, 3);
-        cleanUp();
         throw ioError
         (
             ioError::where(fileName) + "not a .msh file, and converting it "
-            "with gmsh (gmsh file -save -format msh41): " + how
+            "with gmsh (gmsh file -save_all -save -format msh41): " + how
           + (said.empty() ? std::string() : "; it said: " + said)
           + ": allowed a mesh file gmsh reads (msh, unv, mesh, vtk, med, "
             "...)"
@@ -1471,13 +1483,10 @@ conformingMesh gmshReader::read(const std::string& fileName)
     }
     try
     {
-        conformingMesh m = gmshReader(msh).release();
-        cleanUp();
-        return m;
+        return gmshReader(msh).release();
     }
     catch (const ioError& err)
     {
-        cleanUp();
         throw ioError
         (
             ioError::where(fileName) + "converted by gmsh to msh 4.1: "

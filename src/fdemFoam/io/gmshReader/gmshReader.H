@@ -20,7 +20,8 @@ Description
 
     A file that is not .msh (any format gmsh reads: UNV, INRIA .mesh, VTK,
     MED, ...) is converted by the gmsh program (gmsh file -save -format
-    msh41, Debian package gmsh) in a process of its own, and the result
+    msh41 -save_all, Debian package gmsh) in a process of its own (in
+    TMPDIR or /tmp, removed after), and the result
     read and checked as above; gmsh failing or crashing on it is an
     ioError naming the file and quoting gmsh. Not in this process through
     gmsh's API: its readers crash (SIGSEGV) on 9 of 40 damaged msh 4.1

@@ -13,8 +13,7 @@ Description
     The file is VTK's own: the arrays are handed to VTK (libvtk9) as a
     vtkUnstructuredGrid and written by its vtkXMLUnstructuredGridWriter
     (uncompressed, UInt64 headers, 32-bit connectivity), so that it stays
-    what ParaView reads, and VTK's parallel pieces are there when the
-    solid is distributed. Formats:
+    what ParaView reads. Formats:
     - appended (default): raw binary in an <AppendedData encoding="raw">
       block, each array preceded by its byte count; the smallest and
       fastest.
