@@ -2,8 +2,9 @@
   fdemFoam: mesh input and VTK output (plain C++17, no OpenFOAM headers)
 
 Description
-    fdem::writeAtomically: write a file through file.tmp and a rename, so
-    that a reader (ParaView polling a series, a crash mid-write) never sees
+    fdem::writeAtomically: write a file through file.tmp and a rename
+    (renameOver, also for writers that write file.tmp themselves), so that
+    a reader (ParaView polling a series, a crash mid-write) never sees
     half a file. The writer gets the open stream; any failure is an ioError
     naming the file and what is allowed.
 
@@ -25,6 +26,20 @@ Usage
 
 namespace fdem
 {
+
+//- Rename the finished tmp over file (the step that makes a write whole)
+inline void renameOver(const std::string& tmp, const std::string& file)
+{
+    if (std::rename(tmp.c_str(), file.c_str()) != 0)
+    {
+        throw ioError
+        (
+            ioError::where(file) + "cannot rename " + tmp
+          + " to it: allowed a writable target"
+        );
+    }
+}
+
 
 template<class Writer>
 void writeAtomically(const std::string& file, Writer&& write)
@@ -51,14 +66,7 @@ void writeAtomically(const std::string& file, Writer&& write)
             );
         }
     }
-    if (std::rename(tmp.c_str(), file.c_str()) != 0)
-    {
-        throw ioError
-        (
-            ioError::where(file) + "cannot rename " + tmp
-          + " to it: allowed a writable target"
-        );
-    }
+    renameOver(tmp, file);
 }
 
 } // End namespace fdem

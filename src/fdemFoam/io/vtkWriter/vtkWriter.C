@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "vtkWriter.H"
+#include "atomicFile.H"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -501,14 +502,7 @@ void vtkWriter::write(const std::string& fileName) const
             "system with space"
         );
     }
-    if (std::rename(tmp.c_str(), fileName.c_str()) != 0)
-    {
-        throw ioError
-        (
-            ioError::where(fileName) + "cannot rename " + tmp
-          + " to it: allowed a writable target"
-        );
-    }
+    renameOver(tmp, fileName);
 }
 
 } // End namespace fdem
