@@ -11,7 +11,10 @@ Description
     triad a = b + s c measured in the same run. Prints the estimated bytes
     moved per element-step (from the data layout, compulsory traffic of
     every array touched once per step, no write-allocate) and the fraction
-    of the triad bandwidth reached, and the 2-thread/1-thread ratio.
+    of the triad bandwidth reached, and the 2-thread/1-thread ratio. Then
+    the stress laws side by side (material entry 'model'): element-steps
+    per second with neoHookean over stVenantKirchhoff, 1 thread, the same
+    meshes (what a scene pays for the law it picks).
 
 Usage
     fdemBenchElementSteps [-quick]
@@ -70,11 +73,23 @@ double bytesPerStep(const fdem::solid& s)
 
 struct result { double rate, bytes; };
 
-result run(const fdem::conformingMesh& m, const char* fixedGroup, int threads, double target)
+result run
+(
+    const fdem::conformingMesh& m,
+    const char* fixedGroup,
+    int threads,
+    double target,
+    const char* model = "stVenantKirchhoff"
+)
 {
     omp_set_num_threads(threads);
     fdem::solidSettings set;
-    set.materials["solid"] = {50e9, 0.25, 2700, 1e3, 0};
+    fdem::materialSettings& mat = set.materials["solid"];
+    mat.E = 50e9;
+    mat.nu = 0.25;
+    mat.rho = 2700;
+    mat.damping = 1e3;
+    mat.model = model;
     set.joints.kn = 10*50e9;
     set.boundaryConditions.push_back({fixedGroup, fdem::bcType::fixed});
     set.gravity = {0, -9.81, 0};
@@ -120,6 +135,24 @@ int main(int argc, char* argv[])
         std::printf("%3d %9.0f %9.1f %8.0f %12.3e %12.3e %6.1f%% %6.1f%% %7.2f\n",
             c.dim, nE, r1.bytes*nE/1e6, r1.bytes, r1.rate, r2.rate,
             100*r1.rate*r1.bytes/bw[1], 100*r2.rate*r2.bytes/bw[2], r2.rate/r1.rate);
+    }
+
+    // The stress laws, 1 thread, best of 3 alternating runs each
+    std::printf("\n%3s %9s %14s %14s %9s\n", "dim", "elements",
+        "stVK el/s", "neoHookean el/s", "NH/stVK");
+    for (const cfg& c : list)
+    {
+        const fdem::conformingMesh m = c.dim == 2
+            ? fdem::rectangleMesh(1, 1, c.n, c.n)
+            : fdem::boxMesh(1, 1, 1, c.n, c.n, c.n);
+        const char* g = c.dim == 2 ? "bottom" : "ymin";
+        double sv = 0, nh = 0;
+        for (int r = 0; r < 3; ++r)
+        {
+            sv = std::max(sv, run(m, g, 1, target).rate);
+            nh = std::max(nh, run(m, g, 1, target, "neoHookean").rate);
+        }
+        std::printf("%3d %9d %14.3e %14.3e %9.3f\n", c.dim, m.nCells(), sv, nh, nh/sv);
     }
     return 0;
 }
