@@ -1200,8 +1200,8 @@ std::array<int, 6> fdem::solid::jointNodes(int j) const
 
 void fdem::solid::elementPorePressure(std::vector<double>& p) const
 {
-    const discretisation& d = *disc_;
-    const int nE = d.nElements_;
+    const int nE = disc_->nElements_;
+    const elementKernelData in = elementData();
     p.resize(nE);
     for (int e = 0; e < nE; ++e)
     {
@@ -1211,33 +1211,18 @@ void fdem::solid::elementPorePressure(std::vector<double>& p) const
             continue;
         }
         const materialConstants& m = materials_[elementMaterial_[e]];
-        const int nv = dim_ + 1;
         if (dim_ == 2)
         {
             double xe[3][2];
             simplexElement<2>::mat DmInv;
-            for (int k = 0; k < nv; ++k)
-            {
-                for (int c = 0; c < 2; ++c) xe[k][c] = x_[c][e*nv + k];
-            }
-            for (int r = 0; r < 2; ++r)
-            {
-                for (int q = 0; q < 2; ++q) DmInv(r, q) = d.DmInv_[r*2 + q][e];
-            }
+            gatherElement<2>(in, e, xe, nullptr, DmInv);
             p[e] = simplexElement<2>::porePressure(xe, DmInv, m);
         }
         else
         {
             double xe[4][3];
             simplexElement<3>::mat DmInv;
-            for (int k = 0; k < nv; ++k)
-            {
-                for (int c = 0; c < 3; ++c) xe[k][c] = x_[c][e*nv + k];
-            }
-            for (int r = 0; r < 3; ++r)
-            {
-                for (int q = 0; q < 3; ++q) DmInv(r, q) = d.DmInv_[r*3 + q][e];
-            }
+            gatherElement<3>(in, e, xe, nullptr, DmInv);
             p[e] = simplexElement<3>::porePressure(xe, DmInv, m);
         }
     }

@@ -109,7 +109,8 @@ fdem::jointSet::jointSet
             materials.size(), std::vector<char>(nClasses, 0)
         );
         std::vector<double> hMax(nClasses, 0.0);
-        std::vector<int> nOfClass(nClasses, 0);
+        nOfClass_.assign(nClasses, 0);
+        std::vector<int>& nOfClass = nOfClass_;
         for (int j = 0; j < d.nJoints_; ++j)
         {
             const int eA = d.jointNodes_[size_t(j)*2*dim_]/nv;
@@ -253,9 +254,10 @@ double fdem::jointSet::maxPenalty() const
     double k = 0;
     for (size_t c = 0; c < jointLaws_.size(); ++c)
     {
-        bool has = false;
-        for (const auto& m : materialClasses_) has = has || m[c];
-        if (jointLaws_[c] && has) k = std::max(k, jointLaws_[c]->maxPenalty());
+        if (jointLaws_[c] && nOfClass_[c] > 0)
+        {
+            k = std::max(k, jointLaws_[c]->maxPenalty());
+        }
     }
     return k;
 }
@@ -283,21 +285,11 @@ std::array<double, 4> fdem::jointSet::forces
     std::array<double, 4> r{{0, 0, 0, 0}};
     for (size_t k = 0; k < jointLaws_.size(); ++k)
     {
+        if (nOfClass_[k] == 0) continue;
+        // Its list, or none where one class has them all
         jointList joints;
-        if (!classJoints_[k].empty())
-        {
-            joints.index = classJoints_[k].data();
-            joints.n = int(classJoints_[k].size());
-        }
-        else if (nJoints_ > 0 && jointClass_[0] == k)
-        {
-            // One class has them all
-            joints.n = nJoints_;
-        }
-        else
-        {
-            continue;
-        }
+        joints.index = classJoints_[k].empty() ? nullptr : classJoints_[k].data();
+        joints.n = nOfClass_[k];
         const std::array<double, 4> rk =
             jointLaws_[k]->pairForces(Dim, d, in, joints, x, buf);
         for (int i = 0; i < 4; ++i) r[i] += rk[i];

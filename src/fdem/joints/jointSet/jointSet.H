@@ -86,6 +86,7 @@ class jointSet
         //  whether a joint is inter-grain
         std::vector<unsigned char> jointClass_;
         std::vector<std::vector<int>> classJoints_;
+        std::vector<int> nOfClass_;
         std::vector<char> jointInterGrain_;
 
         //- Per material, per class: whether a joint of the class touches
